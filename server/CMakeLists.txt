@@ -1,0 +1,26 @@
+# One static library per folder of server/src (DESIGN section 6); data flows one way, and so do the links.
+function(smc_folder_library name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(smc_${name} STATIC ${sources})
+  target_include_directories(smc_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(smc_${name} PUBLIC ${ARG_DEPS} PRIVATE smc_warnings)
+endfunction()
+
+smc_folder_library(core DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+smc_folder_library(capture DEPS smc_core ${OpenCV_LIBS})
+smc_folder_library(stereo DEPS smc_core ${OpenCV_LIBS})
+smc_folder_library(segment DEPS smc_stereo)
+smc_folder_library(pose DEPS smc_stereo smc_segment Eigen3::Eigen)
+smc_folder_library(metrics DEPS smc_pose)
+smc_folder_library(pipeline DEPS smc_capture smc_stereo smc_segment smc_pose smc_metrics)
+smc_folder_library(synth DEPS smc_capture smc_stereo)
+smc_folder_library(eval DEPS smc_pipeline)
+
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/app/*.cpp)
+add_executable(stereomocap ${app_sources})
+target_link_libraries(stereomocap PRIVATE smc_pipeline smc_synth smc_eval CLI11::CLI11 spdlog::spdlog
+                                          Threads::Threads smc_warnings)
+target_compile_definitions(stereomocap PRIVATE
+  SMC_VERSION="${PROJECT_VERSION}"
+  SMC_DEFAULT_RECORDING="${PROJECT_SOURCE_DIR}/recordings/sample")

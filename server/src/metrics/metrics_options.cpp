@@ -1,0 +1,12 @@
+#include "core/validation.h"
+#include "metrics/metrics_tracker.h"
+
+namespace smc::metrics {
+
+std::vector<std::string> MetricsOptions::validate() const {
+  core::Validator v("metrics");
+  v.in_range("speed_window_frames", speed_window_frames, 1, 300);
+  return v.take();
+}
+
+}  // namespace smc::metrics

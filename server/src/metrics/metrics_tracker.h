@@ -1,0 +1,38 @@
+// Performance measurements of report 3.5 for one person: principal axes of the whole, upper and lower
+// body, axis-aligned and principal-axis-aligned 2D boxes of each, a 3D box, cyclic motion (eq. 3.10),
+// speed over a 5-frame window (eq. 3.11-3.14, in m/s from the timestamps) and acceleration (eq. 3.15, m/s^2).
+// Thread-safety: not thread-safe (keeps the centre-of-mass history).
+#pragma once
+
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "core/result.h"
+#include "segment/segmenter.h"
+#include "stereo/depth_lookup.h"
+
+namespace smc::metrics {
+
+struct MetricsOptions {
+  int speed_window_frames = 5;  // report 3.5: frame i against frame i-5
+
+  std::vector<std::string> validate() const;
+};
+
+class MetricsTracker {
+ public:
+  explicit MetricsTracker(const MetricsOptions& options);
+  // skeleton: this frame's model (its waist gives the centre of mass in 3D). Call once per frame with a person.
+  core::Metrics update(const segment::Silhouette& person, const core::Skeleton& skeleton, stereo::DepthLookup& depth,
+                       double time_s);
+  void reset();
+
+ private:
+  MetricsOptions options_;
+  // implementation-defined history follows
+  std::deque<std::pair<double, cv::Point3d>> com_history_;
+  std::deque<std::pair<double, double>> speed_history_;
+};
+
+}  // namespace smc::metrics

@@ -1,0 +1,41 @@
+// Model generation (report 3.4): from a person's silhouette and the depth look-up, the centre of mass as
+// the waist (eq. 3.1, 3.2), the principal axes (eq. 3.3-3.7) of the whole, upper and lower body, the head
+// along the upper-body axis minus its offset, the neck at 75 %, the feet (eq. 3.8, 3.9), the hips by scanning
+// orthogonally to the axis with an inward offset, left/right from the movement direction, 3D for each joint,
+// and the five model levels. `auto` uses the highest level whose inputs are valid in the frame and never
+// emits a joint it could not find. Thread-safety: const methods are safe from any thread.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/direction.h"
+#include "core/result.h"
+#include "segment/segmenter.h"
+#include "stereo/depth_lookup.h"
+
+namespace smc::pose {
+
+struct PoseOptions {
+  int model_level = 0;               // 0 = auto, else the highest level to build (1..5)
+  double neck_ratio = 0.75;          // neck at this fraction from the waist to the head (report)
+  double head_offset_ratio = 0.065;  // head centre below the silhouette top, fraction of the body height
+  double min_elongation = 1.5;       // principal axis needs an elongated region (report 3.4)
+  double min_leg_ratio = 0.3;        // a foot must lie this far below the waist, fraction of the body height
+  double hip_inward_ratio = 0.5;     // hips moved inward from the silhouette edge, fraction of half width
+
+  std::vector<std::string> validate() const;
+};
+
+class PoseEstimator {
+ public:
+  explicit PoseEstimator(const PoseOptions& options);
+  core::Skeleton estimate(const segment::Silhouette& person, stereo::DepthLookup& depth,
+                          core::Direction direction) const;
+  const PoseOptions& options() const { return options_; }
+
+ private:
+  PoseOptions options_;
+};
+
+}  // namespace smc::pose

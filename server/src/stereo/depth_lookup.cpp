@@ -1,0 +1,70 @@
+#include "stereo/depth_lookup.h"
+
+#include <cmath>
+
+#include "core/check.h"
+#include "stereo/matcher.h"
+
+namespace smc::stereo {
+
+DepthLookup::DepthLookup(const cv::Mat& disparity16, const RectifiedGeometry& geometry, const StereoOptions& options,
+                         const cv::Mat& mask)
+    : disparity16_(disparity16), geometry_(geometry), options_(options), mask_(mask) {
+  SMC_CHECK(disparity16.type() == CV_16SC1, "CV_16S disparity expected");
+  SMC_CHECK(mask.empty() || (mask.type() == CV_8UC1 && mask.size() == disparity16.size()));
+  // A disparity of 0 is "at infinity": no depth. Values at or below min_disparity are StereoBM's invalid marks.
+  min_valid_ = std::max(1, options.min_disparity * kDisparityScale + 1);
+}
+
+bool DepthLookup::valid_at(int x, int y) const {
+  if (disparity16_.at<short>(y, x) < min_valid_) return false;
+  return mask_.empty() || mask_.at<unsigned char>(y, x) != 0;
+}
+
+std::optional<double> DepthLookup::roi_average(const cv::Point2d& pixel, int radius_px) const {
+  const int cx = static_cast<int>(std::lround(pixel.x));
+  const int cy = static_cast<int>(std::lround(pixel.y));
+  const int x0 = std::max(0, cx - radius_px), x1 = std::min(disparity16_.cols - 1, cx + radius_px);
+  const int y0 = std::max(0, cy - radius_px), y1 = std::min(disparity16_.rows - 1, cy + radius_px);
+  long long sum = 0;
+  int count = 0;
+  for (int y = y0; y <= y1; ++y) {
+    const short* row = disparity16_.ptr<short>(y);
+    const unsigned char* mask_row = mask_.empty() ? nullptr : mask_.ptr<unsigned char>(y);
+    for (int x = x0; x <= x1; ++x) {
+      if (row[x] < min_valid_ || (mask_row != nullptr && mask_row[x] == 0)) continue;
+      sum += row[x];
+      ++count;
+    }
+  }
+  if (count == 0) return std::nullopt;
+  return static_cast<double>(sum) / count / kDisparityScale;
+}
+
+std::optional<DepthSample> DepthLookup::disparity_at(const cv::Point2d& pixel) {
+  ++stats_.lookups;
+  const int x = static_cast<int>(std::lround(pixel.x));
+  const int y = static_cast<int>(std::lround(pixel.y));
+  if (x >= 0 && y >= 0 && x < disparity16_.cols && y < disparity16_.rows && valid_at(x, y)) {
+    ++stats_.direct;
+    return DepthSample{static_cast<double>(disparity16_.at<short>(y, x)) / kDisparityScale, core::DepthSource::kDirect};
+  }
+  for (int radius = std::max(1, options_.roi_radius_px); radius <= options_.roi_max_radius_px;
+       radius = radius * 3 / 2 + 1) {
+    if (const std::optional<double> average = roi_average(pixel, radius)) {
+      ++stats_.roi_average;
+      return DepthSample{*average, core::DepthSource::kRoiAverage};
+    }
+  }
+  ++stats_.failed;
+  return std::nullopt;
+}
+
+std::optional<cv::Point3d> DepthLookup::point_at(const cv::Point2d& pixel, core::DepthSource* source) {
+  const std::optional<DepthSample> sample = disparity_at(pixel);
+  if (!sample) return std::nullopt;
+  if (source != nullptr) *source = sample->source;
+  return geometry_.reproject(pixel, sample->disparity_px);
+}
+
+}  // namespace smc::stereo

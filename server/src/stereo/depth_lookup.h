@@ -1,0 +1,51 @@
+// Metric 3D for individual pixels (report 3.3, "Individual Coordinates", and eq. 2.3): the disparity of a
+// pixel when it has one, else the average of the valid disparities in a square region of interest around
+// it (grown step by step up to a limit), optionally restricted to a mask (the person's silhouette, so that
+// background disparities are not averaged in). Counts how often each source was needed, as report 4.3 does.
+// Thread-safety: not thread-safe (counters); cheap to construct per frame.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <optional>
+
+#include "core/result.h"
+#include "stereo/rectification.h"
+#include "stereo/stereo_options.h"
+
+namespace smc::stereo {
+
+struct DepthSample {
+  double disparity_px = 0.0;
+  core::DepthSource source = core::DepthSource::kNone;
+};
+
+class DepthLookup {
+ public:
+  // disparity16: CV_16S fixed point from Matcher; mask: optional CV_8U, non-zero where samples may come from.
+  DepthLookup(const cv::Mat& disparity16, const RectifiedGeometry& geometry, const StereoOptions& options,
+              const cv::Mat& mask = cv::Mat());
+
+  // Disparity at a pixel: direct, else ROI average; nullopt when the largest ROI holds no valid disparity.
+  std::optional<DepthSample> disparity_at(const cv::Point2d& pixel);
+  // 3D point of a pixel in the rectified left camera frame; nullopt as above.
+  std::optional<cv::Point3d> point_at(const cv::Point2d& pixel, core::DepthSource* source = nullptr);
+  // Mean valid disparity in a square of half size radius (mask-aware); nullopt when none.
+  std::optional<double> roi_average(const cv::Point2d& pixel, int radius_px) const;
+
+  const RectifiedGeometry& geometry() const { return geometry_; }
+  const core::DepthLookupStats& stats() const { return stats_; }
+  void count_body_depth_fallback() { ++stats_.body_depth; }
+
+ private:
+  bool valid_at(int x, int y) const;
+
+  const cv::Mat& disparity16_;
+  const RectifiedGeometry& geometry_;
+  StereoOptions options_;
+  cv::Mat mask_;
+  int min_valid_ = 0;
+  core::DepthLookupStats stats_;
+};
+
+}  // namespace smc::stereo

@@ -1,0 +1,61 @@
+#include "stereo/rectification.h"
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/check.h"
+
+namespace smc::stereo {
+
+cv::Point2d RectifiedGeometry::project(const cv::Point3d& p) const {
+  return {focal_px * p.x / p.z + cx, focal_px * p.y / p.z + cy};
+}
+
+cv::Point3d RectifiedGeometry::reproject(const cv::Point2d& pixel, double disparity_px) const {
+  // [X Y Z W]^T = Q [u v d 1]^T (OpenCV's reprojectImageTo3D for a single point).
+  const cv::Matx44d q(Q);
+  const cv::Vec4d h = q * cv::Vec4d(pixel.x, pixel.y, disparity_px, 1.0);
+  return {h[0] / h[3], h[1] / h[3], h[2] / h[3]};
+}
+
+cv::Point3d RectifiedGeometry::rect_from_left_camera(const cv::Point3d& p) const {
+  const cv::Matx33d r(R1);
+  const cv::Vec3d v = r * cv::Vec3d(p.x, p.y, p.z);
+  return {v[0], v[1], v[2]};
+}
+
+RectifiedGeometry compute_rectified_geometry(const StereoCalibration& c) {
+  RectifiedGeometry g;
+  g.image_size = c.image_size;
+  cv::stereoRectify(c.K1, c.D1, c.K2, c.D2, c.image_size, c.R, c.T, g.R1, g.R2, g.P1, g.P2, g.Q,
+                    cv::CALIB_ZERO_DISPARITY, 0.0, c.image_size);
+  g.focal_px = g.P1.at<double>(0, 0);
+  g.cx = g.P1.at<double>(0, 2);
+  g.cy = g.P1.at<double>(1, 2);
+  // P2(0,3) = -f * b for a horizontal rig (OpenCV's convention, T in metres).
+  g.baseline_m = std::abs(g.P2.at<double>(0, 3) / g.focal_px);
+  SMC_CHECK(g.focal_px > 0 && g.baseline_m > 0, "focal " << g.focal_px << " baseline " << g.baseline_m);
+  return g;
+}
+
+Rectifier::Rectifier(const StereoCalibration& calibration) : geometry_(compute_rectified_geometry(calibration)) {
+  // CV_16SC2 + CV_16UC1: OpenCV's fixed-point tables, the fastest form for cv::remap.
+  cv::initUndistortRectifyMap(calibration.K1, calibration.D1, geometry_.R1, geometry_.P1, calibration.image_size,
+                              CV_16SC2, left_map_xy_, left_map_fraction_);
+  cv::initUndistortRectifyMap(calibration.K2, calibration.D2, geometry_.R2, geometry_.P2, calibration.image_size,
+                              CV_16SC2, right_map_xy_, right_map_fraction_);
+}
+
+void Rectifier::rectify(const cv::Mat& left, const cv::Mat& right, cv::Mat& left_rectified,
+                        cv::Mat& right_rectified) const {
+  rectify_left(left, left_rectified);
+  SMC_CHECK(right.size() == geometry_.image_size, "right image " << right.size() << " vs " << geometry_.image_size);
+  cv::remap(right, right_rectified, right_map_xy_, right_map_fraction_, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+}
+
+void Rectifier::rectify_left(const cv::Mat& left, cv::Mat& left_rectified) const {
+  SMC_CHECK(left.size() == geometry_.image_size, "left image " << left.size() << " vs " << geometry_.image_size);
+  cv::remap(left, left_rectified, left_map_xy_, left_map_fraction_, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+}
+
+}  // namespace smc::stereo

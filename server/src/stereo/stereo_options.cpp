@@ -1,0 +1,32 @@
+#include "stereo/stereo_options.h"
+
+#include "core/check.h"
+#include "core/validation.h"
+
+namespace smc::stereo {
+
+std::vector<std::string> StereoOptions::validate() const {
+  core::Validator v("stereo");
+  v.positive_multiple_of("num_disparities", num_disparities, 16);
+  v.in_range("num_disparities", num_disparities, 16, 512);
+  v.in_range("min_disparity", min_disparity, -128, 128);
+  v.odd_in_range("block_size", block_size, 5, 21);
+  v.in_range("prefilter_cap", prefilter_cap, 1, 63);
+  v.in_range("texture_threshold", texture_threshold, 0, 10000);
+  v.in_range("uniqueness_ratio", uniqueness_ratio, 0, 100);
+  v.in_range("speckle_window_size", speckle_window_size, 0, 10000);
+  v.in_range("speckle_range", speckle_range, 0, 64);
+  v.in_range("roi_radius_px", roi_radius_px, 0, 64);
+  v.in_range("roi_max_radius_px", roi_max_radius_px, roi_radius_px, 128);
+  return v.take();
+}
+
+std::string to_string(MatcherKind kind) { return kind == MatcherKind::kBlockMatching ? "bm" : "sgbm"; }
+
+MatcherKind matcher_kind_from_string(const std::string& text) {
+  if (text == "bm") return MatcherKind::kBlockMatching;
+  if (text == "sgbm") return MatcherKind::kSemiGlobal;
+  throw core::InputError("stereo.matcher must be \"bm\" or \"sgbm\", got \"" + text + "\"");
+}
+
+}  // namespace smc::stereo

@@ -1,0 +1,33 @@
+// Options of the stereo stage (report 3.3, "Disparity Map"), defaults from the report: SAD correlation with
+// a 9x9 mask, texture and uniqueness validation off, surface validation (speckle removal) with size 255.
+// Thread-safety: a value.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace smc::stereo {
+
+enum class MatcherKind { kBlockMatching, kSemiGlobal };
+
+struct StereoOptions {
+  MatcherKind matcher = MatcherKind::kBlockMatching;  // "bm" = OpenCV StereoBM (SAD, as the report), "sgbm"
+  int num_disparities = 32;       // disparity range searched, multiple of 16; 32 px covers 0.9 m..infinity at 320x240
+  int min_disparity = 0;          // 0: objects at infinity can be seen (report 3.3, "Disparity Range")
+  int block_size = 9;             // correlation mask (report: 9x9)
+  int prefilter_cap = 31;         // normalised-response prefilter, stands in for the Triclops edge option
+  int texture_threshold = 0;      // texture validation, off as in the report
+  int uniqueness_ratio = 0;       // uniqueness validation, off as in the report
+  int speckle_window_size = 255;  // surface validation: components smaller than this are removed (report: 255)
+  int speckle_range = 2;          // max disparity difference (pixels) inside one surface component
+  int roi_radius_px = 4;          // ROI half size for the depth look-up (report 3.3, "Individual Coordinates")
+  int roi_max_radius_px = 12;     // the ROI grows up to this half size before falling back to the body depth
+
+  std::vector<std::string> validate() const;
+};
+
+std::string to_string(MatcherKind kind);
+// Parses "bm" or "sgbm"; throws core::InputError otherwise.
+MatcherKind matcher_kind_from_string(const std::string& text);
+
+}  // namespace smc::stereo
