@@ -24,3 +24,15 @@ target_link_libraries(stereomocap PRIVATE smc_pipeline smc_synth smc_eval CLI11:
 target_compile_definitions(stereomocap PRIVATE
   SMC_VERSION="${PROJECT_VERSION}"
   SMC_DEFAULT_RECORDING="${PROJECT_SOURCE_DIR}/recordings/sample")
+
+# Live server (issue 3): storage, previews, networking and the REST/WebSocket API. Boost's and SQLite's headers
+# come in as system headers (imported targets), so our warning flags do not apply to them.
+find_package(SQLite3 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS system)
+smc_folder_library(store DEPS smc_core SQLite::SQLite3 nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads)
+smc_folder_library(preview DEPS smc_core ${OpenCV_LIBS})
+target_link_libraries(smc_pipeline PUBLIC smc_preview spdlog::spdlog Threads::Threads)
+smc_folder_library(net DEPS Boost::headers Boost::system nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads)
+smc_folder_library(api DEPS smc_net smc_store smc_pipeline)
+target_link_libraries(stereomocap PRIVATE smc_api smc_store smc_net)
+target_compile_definitions(stereomocap PRIVATE SMC_WEB_ROOT="${PROJECT_SOURCE_DIR}/web" SMC_PROTO_DIR="${PROJECT_SOURCE_DIR}/proto")

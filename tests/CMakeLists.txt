@@ -30,3 +30,9 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+# Live server (issue 3).
+smc_unit_tests(store)
+smc_unit_tests(preview)
+smc_unit_tests(net)
+smc_unit_tests(api)

@@ -14,10 +14,11 @@ RecordingWriter::RecordingWriter(const std::filesystem::path& folder, RecordingW
   if (error) throw core::InputError(folder_.string() + ": cannot create folder: " + error.message());
   const std::filesystem::path video = folder_ / "stereo.avi";
   const cv::Size frame_size(2 * options_.eye_size.width, options_.eye_size.height);
-  video_.open(video.string(), cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), options_.fps,
-              frame_size, true);
+  // FFmpeg's MJPEG encoder is rate controlled by OpenCV at about one bit per pixel (PSNR about 41 dB on the
+  // synthetic walker); OpenCV 4.6 exposes no quality setting for it.
+  video_.open(video.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), options_.fps, frame_size,
+              true);
   if (!video_.isOpened()) throw core::InputError(video.string() + ": cannot be written");
-  video_.set(cv::VIDEOWRITER_PROP_QUALITY, options_.jpeg_quality);
   side_by_side_.create(frame_size, CV_8UC3);
 }
 

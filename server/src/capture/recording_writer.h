@@ -1,5 +1,6 @@
 // Writes the pixels and metadata of a recording folder (DESIGN section 3): stereo.avi as side-by-side MJPEG
-// through OpenCV's built-in MJPEG writer (deterministic: the same frames give the same bytes),
+// through OpenCV's FFmpeg writer (deterministic: the same frames give the same bytes; OpenCV's own MJPEG
+// encoder is not used because libjpeg finds about 3 % of its frames truncated, OpenCV issue 24171),
 // recording.json, and timestamps.csv when the times are not uniform. Calibration and ground truth are
 // written by their owners (stereo/, synth/). RAII: the destructor finishes the files.
 // Thread-safety: not thread-safe.
@@ -18,7 +19,6 @@ namespace smc::capture {
 struct RecordingWriterOptions {
   double fps = 30.0;
   cv::Size eye_size;
-  int jpeg_quality = 90;
   std::string source;  // recorded in recording.json
 };
 

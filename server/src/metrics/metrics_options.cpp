@@ -6,6 +6,7 @@ namespace smc::metrics {
 std::vector<std::string> MetricsOptions::validate() const {
   core::Validator v("metrics");
   v.in_range("speed_window_frames", speed_window_frames, 1, 300);
+  v.in_range("max_gap_s", max_gap_s, 0.01, 60.0);
   return v.take();
 }
 

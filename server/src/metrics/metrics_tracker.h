@@ -4,11 +4,12 @@
 // Thread-safety: not thread-safe (keeps the centre-of-mass history).
 #pragma once
 
-#include <deque>
 #include <string>
 #include <vector>
 
 #include "core/result.h"
+#include "metrics/boxes.h"
+#include "metrics/motion.h"
 #include "segment/segmenter.h"
 #include "stereo/depth_lookup.h"
 
@@ -16,6 +17,7 @@ namespace smc::metrics {
 
 struct MetricsOptions {
   int speed_window_frames = 5;  // report 3.5: frame i against frame i-5
+  double max_gap_s = 0.5;       // a longer gap in the centre-of-mass track restarts speed and acceleration
 
   std::vector<std::string> validate() const;
 };
@@ -23,16 +25,16 @@ struct MetricsOptions {
 class MetricsTracker {
  public:
   explicit MetricsTracker(const MetricsOptions& options);
-  // skeleton: this frame's model (its waist gives the centre of mass in 3D). Call once per frame with a person.
+  // skeleton: this frame's model (its waist gives the centre of mass in 3D). Call once per frame with a person;
+  // depth should be restricted to the person's mask (the 3D box samples it).
   core::Metrics update(const segment::Silhouette& person, const core::Skeleton& skeleton, stereo::DepthLookup& depth,
                        double time_s);
   void reset();
 
  private:
   MetricsOptions options_;
-  // implementation-defined history follows
-  std::deque<std::pair<double, cv::Point3d>> com_history_;
-  std::deque<std::pair<double, double>> speed_history_;
+  SpeedEstimator kinematics_;
+  Box3dEstimator box_3d_;
 };
 
 }  // namespace smc::metrics

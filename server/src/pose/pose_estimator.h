@@ -2,7 +2,8 @@
 // the waist (eq. 3.1, 3.2), the principal axes (eq. 3.3-3.7) of the whole, upper and lower body, the head
 // along the upper-body axis minus its offset, the neck at 75 %, the feet (eq. 3.8, 3.9), the hips by scanning
 // orthogonally to the axis with an inward offset, left/right from the movement direction, 3D for each joint,
-// and the five model levels. `auto` uses the highest level whose inputs are valid in the frame and never
+// and the five model levels. An axis more than 25 degrees from vertical (turned by raised arms) is replaced by
+// the lower body's axis or the vertical for the head and hip searches. `auto` uses the highest level whose inputs are valid in the frame and never
 // emits a joint it could not find. Thread-safety: const methods are safe from any thread.
 #pragma once
 

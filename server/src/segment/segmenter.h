@@ -7,21 +7,28 @@
 
 #include <opencv2/core.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "segment/components.h"
+#include "segment/disparity_filter.h"
+#include "segment/floor_plane.h"
+#include "segment/frame_difference.h"
 #include "stereo/rectification.h"
 #include "stereo/stereo_options.h"
 
 namespace smc::segment {
 
 struct SegmentOptions {
-  int difference_threshold = 15;        // grey levels, eq. 2.7 threshold
+  int difference_threshold = 8;         // grey levels, eq. 2.7 threshold (raised above the noise)
   double min_motion_fraction = 0.0005;  // motion pixels / image pixels below which there is no motion
+  double max_motion_fraction = 0.4;     // above this the "motion" is a scene change (illumination): use memory
   double depth_band_m = 0.6;            // disparity band: person depth +- this (report 3.2 step 4)
   double search_margin = 0.35;          // spatial window around the motion box, as a fraction of its height
   bool remove_floor = true;             // drop pixels within floor_margin_m of the fitted floor plane
   double floor_margin_m = 0.04;
+  int floor_refresh_frames = 10;       // the floor plane is refitted (and smoothed) every this many frames
   int close_kernel_px = 5;             // morphological closing of the filtered region (odd)
   double min_person_fraction = 0.002;  // silhouette area / image area below which nobody is there
   int memory_frames = 45;              // frames the last person is kept while nothing moves
@@ -35,7 +42,7 @@ struct Silhouette {
   cv::Rect bbox;       // of mask
   cv::Point2d com_px;  // centre of mass of mask (eq. 3.1, 3.2)
   double area_px = 0;
-  double disparity_px = 0;  // person's disparity at the centre of mass
+  double disparity_px = 0;  // person's disparity: median of the mask's valid disparities
   double depth_m = 0;
 };
 
@@ -50,18 +57,50 @@ class Segmenter {
   Segmenter(const SegmentOptions& options, const stereo::StereoOptions& stereo_options,
             const stereo::RectifiedGeometry& geometry);
 
-  // left_gray: rectified left image (CV_8U); disparity16: CV_16S fixed point of the same frame.
+  // left_gray: rectified left image (CV_8U); disparity16: CV_16S fixed point of the same frame. The masks of
+  // the result are new buffers each frame, so a consumer may keep them; the result itself is overwritten by the
+  // next call. geometry must outlive the segmenter.
   const SegmentationResult& segment(const cv::Mat& left_gray, const cv::Mat& disparity16);
   void reset();
 
  private:
-  struct State;
+  // Where to look for a person: a centre, its disparity and a spatial window.
+  struct Seed {
+    cv::Point2d com_px;
+    double disparity_px = 0;
+    cv::Rect window;
+    bool from_motion = false;
+  };
+  // The last silhouette, used as the seed while nothing moves (report 3.2: the disparity filter segments the
+  // whole body even when only part of it moves).
+  struct Memory {
+    bool valid = false;
+    cv::Point2d com_px;
+    double disparity_px = 0;
+    cv::Rect bbox;
+    double area_px = 0;
+    int frames_without_motion = 0;
+  };
+
+  // previous_disparity16: the disparity of frame n-1, where the motion mask shows the mover.
+  bool motion_seed(const cv::Mat& motion, const cv::Mat& previous_disparity16, Seed& seed);
+  std::optional<double> motion_disparity(const cv::Mat& motion, const cv::Rect& box,
+                                         const cv::Mat& previous_disparity16);
+  bool memory_seed(Seed& seed) const;
+  cv::Rect grown_window(const cv::Rect& box) const;  // box grown by search_margin * its height, clipped
+  bool segment_from(const Seed& seed, const cv::Mat& motion, const cv::Mat& disparity16, Silhouette& person);
+
   SegmentOptions options_;
   stereo::StereoOptions stereo_options_;
   const stereo::RectifiedGeometry& geometry_;
-  // implementation-defined state (previous frames, floor model, last silhouette) follows
-  cv::Mat previous_[2];
-  int frames_seen_ = 0;
+  DoubleFrameDifference difference_;
+  FloorPlane floor_;
+  DisparityFilter filter_;
+  ComponentSelector selector_;
+  Memory memory_;
+  cv::Size image_size_;
+  cv::Mat previous_disparity16_;
+  std::vector<int> histogram_;
   SegmentationResult result_;
 };
 

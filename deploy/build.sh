@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Configures and builds stereomocap. Usage: deploy/build.sh [BUILD_DIR] [extra cmake -D flags...]
+# Installs missing Debian packages first (deploy/install-deps.sh), so it works on a fresh Debian 12 machine.
+set -euo pipefail
+repo=$(cd "$(dirname "$0")/.." && pwd)
+build_dir=${1:-"$repo/build"}
+shift || true
+
+"$repo/deploy/install-deps.sh"
+cmake -S "$repo" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE:-Release}" -DSMC_WERROR=ON "$@" >/dev/null
+cmake --build "$build_dir" --parallel "$(nproc)"

@@ -1,0 +1,41 @@
+#include "metrics/motion.h"
+
+#include <cmath>
+
+namespace smc::metrics {
+
+double cyclic_area_px(const cv::Mat& mask, const cv::Rect& lower_rect) {
+  const cv::Rect roi = lower_rect & cv::Rect(0, 0, mask.cols, mask.rows);
+  return roi.empty() ? 0.0 : static_cast<double>(cv::countNonZero(mask(roi)));
+}
+
+SpeedEstimator::SpeedEstimator(int window_frames, double max_gap_s)
+    : window_frames_(static_cast<std::size_t>(window_frames)), max_gap_s_(max_gap_s) {}
+
+void SpeedEstimator::reset() {
+  positions_.clear();
+  speeds_.clear();
+}
+
+Kinematics SpeedEstimator::update(const cv::Point3d& com_m, double time_s) {
+  if (!positions_.empty()) {
+    const double since_s = time_s - positions_.back().first;
+    if (since_s <= 0 || since_s > max_gap_s_) reset();
+  }
+  positions_.emplace_back(time_s, com_m);
+  if (positions_.size() > window_frames_ + 1) positions_.pop_front();
+
+  Kinematics k;
+  if (positions_.size() < window_frames_ + 1) return k;
+  const auto& [then_s, then_m] = positions_.front();
+  k.speed_mps = cv::norm(com_m - then_m) / (time_s - then_s);  // eq. 3.11-3.14
+
+  speeds_.emplace_back(time_s, k.speed_mps);
+  if (speeds_.size() > window_frames_ + 1) speeds_.pop_front();
+  if (speeds_.size() == window_frames_ + 1) {
+    k.accel_mps2 = (k.speed_mps - speeds_.front().second) / (time_s - speeds_.front().first);  // eq. 3.15
+  }
+  return k;
+}
+
+}  // namespace smc::metrics

@@ -1,0 +1,178 @@
+#include "pipeline/config.h"
+
+#include <fstream>
+
+#include "core/check.h"
+
+namespace smc::pipeline {
+namespace {
+
+using nlohmann::json;
+
+// Binds every field of a section to its JSON name once, for both directions (to JSON and patching), so the
+// two cannot drift apart.
+template <typename Visitor>
+void visit_fields(stereo::StereoOptions& o, Visitor&& field) {
+  field("num_disparities", o.num_disparities);
+  field("min_disparity", o.min_disparity);
+  field("block_size", o.block_size);
+  field("prefilter_cap", o.prefilter_cap);
+  field("texture_threshold", o.texture_threshold);
+  field("uniqueness_ratio", o.uniqueness_ratio);
+  field("speckle_window_size", o.speckle_window_size);
+  field("speckle_range", o.speckle_range);
+  field("roi_radius_px", o.roi_radius_px);
+  field("roi_max_radius_px", o.roi_max_radius_px);
+}
+
+template <typename Visitor>
+void visit_fields(segment::SegmentOptions& o, Visitor&& field) {
+  field("difference_threshold", o.difference_threshold);
+  field("min_motion_fraction", o.min_motion_fraction);
+  field("depth_band_m", o.depth_band_m);
+  field("search_margin", o.search_margin);
+  field("remove_floor", o.remove_floor);
+  field("floor_margin_m", o.floor_margin_m);
+  field("close_kernel_px", o.close_kernel_px);
+  field("min_person_fraction", o.min_person_fraction);
+  field("memory_frames", o.memory_frames);
+}
+
+template <typename Visitor>
+void visit_fields(pose::PoseOptions& o, Visitor&& field) {
+  field("model_level", o.model_level);
+  field("neck_ratio", o.neck_ratio);
+  field("head_offset_ratio", o.head_offset_ratio);
+  field("min_elongation", o.min_elongation);
+  field("min_leg_ratio", o.min_leg_ratio);
+  field("hip_inward_ratio", o.hip_inward_ratio);
+}
+
+template <typename Visitor>
+void visit_fields(pose::DirectionOptions& o, Visitor&& field) {
+  field("window_s", o.window_s);
+  field("stationary_speed_mps", o.stationary_speed_mps);
+}
+
+template <typename Visitor>
+void visit_fields(metrics::MetricsOptions& o, Visitor&& field) {
+  field("speed_window_frames", o.speed_window_frames);
+}
+
+template <typename Visitor>
+void visit_sections(Config& c, Visitor&& section) {
+  section("stereo", c.stereo);
+  section("segment", c.segment);
+  section("pose", c.pose);
+  section("direction", c.direction);
+  section("metrics", c.metrics);
+}
+
+template <typename T>
+bool json_has_type(const json& value) {
+  if constexpr (std::is_same_v<T, bool>) {
+    return value.is_boolean();
+  } else if constexpr (std::is_integral_v<T>) {
+    return value.is_number_integer();
+  } else {
+    return value.is_number();
+  }
+}
+
+template <typename T>
+const char* type_name() {
+  if constexpr (std::is_same_v<T, bool>) {
+    return "a boolean";
+  } else if constexpr (std::is_integral_v<T>) {
+    return "an integer";
+  } else {
+    return "a number";
+  }
+}
+
+void patch_section(const std::string& name, const json& patch, auto& options) {
+  if (!patch.is_object()) throw core::InputError(name + " must be an object, got " + patch.dump());
+  for (const auto& [key, value] : patch.items()) {
+    bool known = false;
+    visit_fields(options, [&](const char* field, auto& member) {
+      using T = std::decay_t<decltype(member)>;
+      if (key != field) return;
+      known = true;
+      if (!json_has_type<T>(value)) {
+        throw core::InputError(name + "." + key + " must be " + type_name<T>() + ", got " + value.dump());
+      }
+      member = value.template get<T>();
+    });
+    if (!known) throw core::InputError("unknown field " + name + "." + key);
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> Config::validate() const {
+  std::vector<std::string> errors;
+  for (auto&& part : {stereo.validate(), segment.validate(), pose.validate(), direction.validate(), metrics.validate()}) {
+    errors.insert(errors.end(), part.begin(), part.end());
+  }
+  return errors;
+}
+
+json to_json(const Config& config) {
+  Config copy = config;
+  json document = json::object();
+  visit_sections(copy, [&](const char* section, auto& options) {
+    json fields = json::object();
+    visit_fields(options, [&](const char* field, auto& member) { fields[field] = member; });
+    document[section] = fields;
+  });
+  document["stereo"]["matcher"] = stereo::to_string(config.stereo.matcher);
+  return document;
+}
+
+Config apply_patch(const Config& base, const json& patch) {
+  if (!patch.is_object()) throw core::InputError("configuration must be a JSON object, got " + patch.dump());
+  Config result = base;
+  for (const auto& [key, value] : patch.items()) {
+    bool known = false;
+    visit_sections(result, [&](const char* section, auto& options) {
+      if (key != section) return;
+      known = true;
+      if constexpr (std::is_same_v<std::decay_t<decltype(options)>, stereo::StereoOptions>) {
+        // The matcher is the one enumerated field: parsed here, the numeric fields by patch_section.
+        json numeric = value;
+        if (numeric.is_object() && numeric.contains("matcher")) {
+          if (!numeric["matcher"].is_string()) {
+            throw core::InputError("stereo.matcher must be a string, got " + numeric["matcher"].dump());
+          }
+          options.matcher = stereo::matcher_kind_from_string(numeric["matcher"].get<std::string>());
+          numeric.erase("matcher");
+        }
+        patch_section(key, numeric, options);
+      } else {
+        patch_section(key, value, options);
+      }
+    });
+    if (!known) throw core::InputError("unknown configuration section \"" + key + "\"");
+  }
+  const std::vector<std::string> errors = result.validate();
+  if (!errors.empty()) throw core::InputError(errors.front());
+  return result;
+}
+
+Config load_config_file(const std::filesystem::path& path, const Config& base) {
+  std::ifstream in(path);
+  if (!in) throw core::InputError(path.string() + ": configuration file not found");
+  json document;
+  try {
+    in >> document;
+  } catch (const json::parse_error& e) {
+    throw core::InputError(path.string() + ": not valid JSON: " + e.what());
+  }
+  try {
+    return apply_patch(base, document);
+  } catch (const core::InputError& e) {
+    throw core::InputError(path.string() + ": " + e.what());
+  }
+}
+
+}  // namespace smc::pipeline

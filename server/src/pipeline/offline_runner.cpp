@@ -1,0 +1,105 @@
+#include "pipeline/offline_runner.h"
+
+#include <opencv2/core/utility.hpp>
+
+#include <chrono>
+#include <exception>
+#include <thread>
+
+#include "capture/recording_source.h"
+#include "pipeline/bounded_queue.h"
+#include "stereo/calibration.h"
+
+namespace smc::pipeline {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct DecodedFrame {
+  core::StereoFrame frame;
+  double decode_ms = 0.0;
+};
+
+// Restores OpenCV's thread count when a run ends, whatever way it ends.
+class OpenCvThreads {
+ public:
+  explicit OpenCvThreads(int threads) : previous_(cv::getNumThreads()) { cv::setNumThreads(threads); }
+  ~OpenCvThreads() { cv::setNumThreads(previous_); }
+  OpenCvThreads(const OpenCvThreads&) = delete;
+  OpenCvThreads& operator=(const OpenCvThreads&) = delete;
+
+ private:
+  int previous_;
+};
+
+std::optional<DecodedFrame> decode_next(capture::RecordingSource& source) {
+  const auto start = Clock::now();
+  std::optional<core::StereoFrame> frame = source.next();
+  if (!frame) return std::nullopt;
+  return DecodedFrame{std::move(*frame), std::chrono::duration<double, std::milli>(Clock::now() - start).count()};
+}
+
+bool within_limit(std::int64_t frames, const OfflineOptions& options) {
+  return options.max_frames <= 0 || frames < options.max_frames;
+}
+
+}  // namespace
+
+OfflineStats process_recording(const std::filesystem::path& recording, const Config& config,
+                               const OfflineOptions& options, const FrameSink& sink) {
+  const stereo::StereoCalibration calibration =
+      stereo::load_calibration(capture::RecordingPaths{recording}.calibration());
+  capture::RecordingSource source(recording, {capture::DecodeMode::kGray, false});
+  if (source.recording().eye_size != calibration.image_size) {
+    throw core::InputError(capture::RecordingPaths{recording}.calibration().string() + ": image_size " +
+                           std::to_string(calibration.image_size.width) + "x" +
+                           std::to_string(calibration.image_size.height) + " does not match the video's " +
+                           std::to_string(source.recording().eye_size.width) + "x" +
+                           std::to_string(source.recording().eye_size.height));
+  }
+  FramePipeline pipeline(config, calibration);
+  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  const OpenCvThreads opencv_threads(threads);
+  OfflineStats stats;
+  const auto start = Clock::now();
+
+  if (threads <= 1) {
+    while (within_limit(stats.frames, options)) {
+      std::optional<DecodedFrame> decoded = decode_next(source);
+      if (!decoded) break;
+      sink(pipeline.process(decoded->frame), pipeline, decoded->decode_ms);
+      ++stats.frames;
+    }
+  } else {
+    BoundedQueue<DecodedFrame> queue(4, OverflowPolicy::kBlock);
+    std::exception_ptr decode_error;
+    std::jthread decoder([&] {
+      try {
+        std::int64_t produced = 0;
+        while (within_limit(produced, options)) {
+          std::optional<DecodedFrame> decoded = decode_next(source);
+          if (!decoded || !queue.push(std::move(*decoded))) break;
+          ++produced;
+        }
+      } catch (...) {
+        decode_error = std::current_exception();
+      }
+      queue.close();
+    });
+    try {
+      while (std::optional<DecodedFrame> decoded = queue.pop()) {
+        sink(pipeline.process(decoded->frame), pipeline, decoded->decode_ms);
+        ++stats.frames;
+      }
+    } catch (...) {
+      queue.close();
+      throw;
+    }
+    decoder.join();
+    if (decode_error) std::rethrow_exception(decode_error);
+  }
+  stats.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return stats;
+}
+
+}  // namespace smc::pipeline

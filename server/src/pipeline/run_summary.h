@@ -1,0 +1,50 @@
+// Statistics over a run of frames (a processed recording, later a recorded session): frames, time per model
+// level, distance travelled by the centre of mass, mean and max speed, mean acceleration magnitude, and how
+// often the depth look-up needed its ROI fallback (report 4.3). Thread-safety: not thread-safe.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <optional>
+
+#include "core/result.h"
+
+namespace smc::pipeline {
+
+class RunSummary {
+ public:
+  explicit RunSummary(int distance_step_frames = 5) : distance_step_frames_(distance_step_frames) {}
+
+  void add(const core::FrameResult& frame);
+
+  std::int64_t frames() const { return frames_; }
+  std::int64_t frames_with_person() const { return frames_with_person_; }
+  double duration_s() const { return frames_ > 0 ? last_time_s_ - first_time_s_ : 0.0; }
+  // Distance along the centre-of-mass track sampled every distance_step_frames (the speed window), so
+  // frame-to-frame jitter does not add length.
+  double distance_m() const { return distance_m_; }
+  double mean_speed_mps() const { return speed_count_ > 0 ? speed_sum_ / speed_count_ : 0.0; }
+  double max_speed_mps() const { return max_speed_mps_; }
+  double mean_abs_accel_mps2() const { return accel_count_ > 0 ? accel_sum_ / accel_count_ : 0.0; }
+  const std::array<std::int64_t, 6>& level_counts() const { return level_counts_; }
+  const core::DepthLookupStats& depth_stats() const { return depth_; }
+  // Fraction of depth look-ups whose pixel had no disparity of its own (report 4.3: 12 %).
+  double depth_fallback_rate() const;
+
+  nlohmann::json to_json() const;
+
+ private:
+  int distance_step_frames_;
+  std::int64_t frames_ = 0;
+  std::int64_t frames_with_person_ = 0;
+  double first_time_s_ = 0.0, last_time_s_ = 0.0;
+  double distance_m_ = 0.0;
+  std::optional<std::pair<std::int64_t, cv::Point3d>> last_track_point_;
+  double speed_sum_ = 0.0, max_speed_mps_ = 0.0, accel_sum_ = 0.0;
+  std::int64_t speed_count_ = 0, accel_count_ = 0;
+  std::array<std::int64_t, 6> level_counts_{};
+  core::DepthLookupStats depth_;
+};
+
+}  // namespace smc::pipeline

@@ -1,0 +1,95 @@
+#include "pose/joint_finders.h"
+
+#include <cmath>
+
+#include "pose/moments.h"
+
+namespace smc::pose {
+namespace {
+
+constexpr double kStepPx = 0.5;
+
+}  // namespace
+
+bool inside(const cv::Mat& mask, const cv::Point2d& p) {
+  const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
+  return x >= 0 && y >= 0 && x < mask.cols && y < mask.rows && mask.at<unsigned char>(y, x) != 0;
+}
+
+bool near_inside(const cv::Mat& mask, const cv::Point2d& p) {
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (inside(mask, p + cv::Point2d(dx, dy))) return true;
+    }
+  }
+  return false;
+}
+
+std::optional<cv::Point2d> march_to_edge(const cv::Mat& mask, const cv::Point2d& from, const cv::Point2d& direction,
+                                         double max_gap_px, double max_start_px) {
+  std::optional<cv::Point2d> last;
+  double gap_px = 0;
+  const cv::Point2d step = direction * kStepPx;
+  const cv::Rect image(0, 0, mask.cols, mask.rows);
+  for (cv::Point2d p = from; gap_px <= (last ? max_gap_px : std::max(max_gap_px, max_start_px)); p += step) {
+    const cv::Point pixel(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+    if (!image.contains(pixel)) break;
+    if (mask.at<unsigned char>(pixel) != 0) {
+      last = p;  // the point on the ray, so that scans stay on their line
+      gap_px = 0;
+    } else {
+      gap_px += kStepPx;
+    }
+  }
+  return last;
+}
+
+std::array<std::optional<cv::Point>, 2> farthest_lower_pixels(const cv::Mat& mask, const cv::Rect& bbox,
+                                                              const cv::Point2d& com, int first_row) {
+  std::array<std::optional<cv::Point>, 2> best;
+  std::array<double, 2> best_d2 = {-1.0, -1.0};
+  for (int y = std::max(first_row, bbox.y); y < bbox.y + bbox.height; ++y) {
+    int first = 0, last = 0;
+    if (!row_span(mask.ptr<unsigned char>(y), bbox.x, bbox.x + bbox.width, first, last)) continue;
+    // The distance is convex in x: on each side of x_com a row's farthest pixel is its outermost one.
+    const double dy2 = (y - com.y) * (y - com.y);
+    if (first <= com.x) {
+      const double d2 = (first - com.x) * (first - com.x) + dy2;
+      if (d2 > best_d2[0]) {
+        best_d2[0] = d2;
+        best[0] = cv::Point(first, y);
+      }
+    }
+    if (last >= com.x) {
+      const double d2 = (last - com.x) * (last - com.x) + dy2;
+      if (d2 > best_d2[1]) {
+        best_d2[1] = d2;
+        best[1] = cv::Point(last, y);
+      }
+    }
+  }
+  return best;
+}
+
+cv::Point2d local_centroid(const cv::Mat& mask, const cv::Point& p, double radius_px) {
+  const int r = static_cast<int>(std::ceil(radius_px));
+  const cv::Rect window = cv::Rect(p.x - r, p.y - r, 2 * r + 1, 2 * r + 1) & cv::Rect(0, 0, mask.cols, mask.rows);
+  const double r2 = radius_px * radius_px;
+  double sx = 0, sy = 0, n = 0;
+  for (int y = window.y; y < window.y + window.height; ++y) {
+    const unsigned char* row = mask.ptr<unsigned char>(y);
+    for (int x = window.x; x < window.x + window.width; ++x) {
+      if (row[x] == 0 || (x - p.x) * (x - p.x) + (y - p.y) * (y - p.y) > r2) continue;
+      sx += x;
+      sy += y;
+      n += 1;
+    }
+  }
+  return n > 0 ? cv::Point2d(sx / n, sy / n) : cv::Point2d(p);
+}
+
+bool on_image_border(const cv::Mat& mask, const cv::Point& p) {
+  return p.x <= 0 || p.y <= 0 || p.x >= mask.cols - 1 || p.y >= mask.rows - 1;
+}
+
+}  // namespace smc::pose

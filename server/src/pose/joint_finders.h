@@ -1,0 +1,39 @@
+// The key-point searches of report 3.4 on a silhouette mask (image y grows downward):
+// - march_to_edge: walk from a point along a direction to the silhouette's edge ("the pixel with the highest
+//   y component that follows the angle of the principal axis originating from the centre of mass" for the
+//   head; the scan orthogonal to the principal axis for the hips), tolerating holes of a few pixels;
+// - farthest_lower_pixels: eq. 3.8 and 3.9, the pixels farthest from the centre of mass below it, one with
+//   x <= x_com and one with x >= x_com;
+// - local_centroid: centroid of the silhouette near a point (moves a foot from the toe tip to the foot).
+// Thread-safety: stateless functions.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <array>
+#include <optional>
+
+namespace smc::pose {
+
+bool inside(const cv::Mat& mask, const cv::Point2d& p);
+// True when p or one of its 8 neighbours is inside the mask.
+bool near_inside(const cv::Mat& mask, const cv::Point2d& p);
+
+// Last point (on the ray) inside the silhouette walking from `from` along the unit vector `direction` in
+// half-pixel steps; the
+// walk ends after max_gap_px of consecutive background once inside, or after max_start_px when it never
+// entered the silhouette (the start may lie outside it, e.g. a centre of mass between spread legs).
+std::optional<cv::Point2d> march_to_edge(const cv::Mat& mask, const cv::Point2d& from, const cv::Point2d& direction,
+                                         double max_gap_px, double max_start_px = 0.0);
+
+// Eq. 3.8 (index 0: x <= x_com) and 3.9 (index 1: x >= x_com) over the rows from first_row on (the lower body).
+std::array<std::optional<cv::Point>, 2> farthest_lower_pixels(const cv::Mat& mask, const cv::Rect& bbox,
+                                                              const cv::Point2d& com, int first_row);
+
+// Centroid of the mask's pixels within radius_px of p (p itself when none).
+cv::Point2d local_centroid(const cv::Mat& mask, const cv::Point& p, double radius_px);
+
+// True when p lies on the outermost pixel ring of the image: a point there may be cut off by the frame.
+bool on_image_border(const cv::Mat& mask, const cv::Point& p);
+
+}  // namespace smc::pose

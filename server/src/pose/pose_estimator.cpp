@@ -1,0 +1,218 @@
+#include "pose/pose_estimator.h"
+
+#include <array>
+#include <cmath>
+#include <initializer_list>
+#include <optional>
+
+#include "core/check.h"
+#include "pose/joint_finders.h"
+#include "pose/left_right.h"
+#include "pose/moments.h"
+
+namespace smc::pose {
+namespace {
+
+using core::Keypoint;
+
+constexpr double kHeadGapRatio = 0.05;  // holes in the neck or head that the march walks over
+constexpr double kMinHeadGapPx = 3.0;
+constexpr double kHeadStartRatio = 0.25;        // the march may start this far (body heights) below the body
+constexpr double kHipGapPx = 1.0;               // the hip scan must not jump over to a hanging arm
+constexpr double kMinHeadRiseRatio = 0.2;       // the head top lies at least this far above the waist
+constexpr double kFootRefineRatio = 0.05;       // radius of the foot centroid, in body heights
+constexpr double kSideDepthRadiusRatio = 0.04;  // ROI radius of the left/right depth comparison
+constexpr double kMinHalfWidthPx = 1.0;
+constexpr double kMaxLeanRad = 25.0 * CV_PI / 180.0;  // an axis farther from vertical is pulled by the arms
+constexpr double kConfidenceDirect = 1.0, kConfidenceRoi = 0.8, kConfidenceBody = 0.5, kConfidenceNoDepth = 0.25;
+
+using Pair = std::array<cv::Point2d, 2>;  // side candidates: index 0 at smaller image x
+
+// What model levels 2-5 are built from; each search only runs when the level below it is valid.
+struct Body {
+  const cv::Mat& mask;
+  BodyRegions regions;
+  cv::Point2d com;
+  core::PrincipalAxis axis;
+  AxisExtent extent;
+  double height_px = 0;  // extent along the principal axis (level 1: the box height)
+};
+
+int box_bottom(const cv::Rect& r) { return r.y + r.height - 1; }
+
+// The upward unit vector of an axis angle, when it lies within kMaxLeanRad of the image vertical.
+std::optional<cv::Point2d> upward(double angle_rad) {
+  cv::Point2d up = axis_direction(angle_rad);
+  if (up.y > 0) up = -up;
+  if (-up.y < std::cos(kMaxLeanRad)) return std::nullopt;
+  return up;
+}
+
+// The first of the axes that is elongated (has a direction) and lies within kMaxLeanRad of the image
+// vertical, as an upward unit vector; the vertical when none does. Raised or stretched arms turn the upper-body
+// and whole-body axes toward themselves (a march along them leaves the torso sideways); the legs do not.
+cv::Point2d body_up(std::initializer_list<const core::PrincipalAxis*> axes, double min_elongation) {
+  for (const core::PrincipalAxis* axis : axes) {
+    if (!axis->valid || axis->elongation < min_elongation) continue;
+    if (const std::optional<cv::Point2d> up = upward(axis->angle_rad)) return *up;
+  }
+  return {0.0, -1.0};
+}
+
+std::optional<cv::Point2d> find_head(const Body& body, const PoseOptions& options) {
+  // Report 3.4: along the upper body's principal axis; else the legs' (arms raised), else the vertical.
+  const core::PrincipalAxis upper = principal_axis(body.regions.upper);
+  const core::PrincipalAxis lower = principal_axis(body.regions.lower);
+  const cv::Point2d up = body_up({&upper, &lower}, options.min_elongation);
+  const std::optional<cv::Point2d> top =
+      march_to_edge(body.mask, body.com, up, std::max(kMinHeadGapPx, kHeadGapRatio * body.height_px),
+                    kHeadStartRatio * body.height_px);
+  if (!top || body.com.y - top->y < kMinHeadRiseRatio * body.height_px) return std::nullopt;
+  // Report: "a pre-specified value subtracted"; proportional to the body height, so right at any distance.
+  return *top - up * (options.head_offset_ratio * body.height_px);
+}
+
+std::optional<Pair> find_feet(const Body& body, const PoseOptions& options) {
+  const std::array<std::optional<cv::Point>, 2> tips =
+      farthest_lower_pixels(body.mask, body.regions.bbox, body.com, body.regions.split_row);  // eq. 3.8, 3.9
+  Pair feet;
+  for (std::size_t i = 0; i < 2; ++i) {
+    // A foot on the frame's edge may be cut off: the true foot is not in the image.
+    if (!tips[i] || on_image_border(body.mask, *tips[i])) return std::nullopt;
+    feet[i] = local_centroid(body.mask, *tips[i], std::max(1.0, kFootRefineRatio * body.height_px));
+    if (feet[i].y - body.com.y < options.min_leg_ratio * body.height_px) return std::nullopt;
+  }
+  return feet;
+}
+
+std::optional<Pair> find_hips(const Body& body, const PoseOptions& options) {
+  if (!near_inside(body.mask, body.com)) return std::nullopt;
+  // Orthogonal to the principal axis (report 3.4): the lower body's, where the hips are and the arms are not,
+  // else the whole body's, else the vertical.
+  const core::PrincipalAxis lower = principal_axis(body.regions.lower);
+  const cv::Point2d up = body_up({&lower, &body.axis}, options.min_elongation);
+  const cv::Point2d across(-up.y, up.x);
+  Pair hips;
+  for (int side = 0; side < 2; ++side) {
+    const cv::Point2d direction = side == 0 ? -across : across;
+    const std::optional<cv::Point2d> edge = march_to_edge(body.mask, body.com, direction, kHipGapPx);
+    if (!edge || cv::norm(*edge - body.com) < kMinHalfWidthPx) return std::nullopt;
+    // Report: "a pre-specified value added ... to ensure the hip position is inside the silhouette".
+    hips[static_cast<std::size_t>(side)] = *edge + (body.com - *edge) * options.hip_inward_ratio;
+  }
+  if (hips[0].x > hips[1].x) std::swap(hips[0], hips[1]);
+  return hips;
+}
+
+// Orders a pair as (left, right) of the person.
+Pair left_right(const Pair& candidates, const stereo::DepthLookup& depth, core::Direction direction, double height_px) {
+  const bool lateral = direction == core::Direction::kLeftToRight || direction == core::Direction::kRightToLeft;
+  const int radius_px = std::max(2, static_cast<int>(std::lround(kSideDepthRadiusRatio * height_px)));
+  const int farther = lateral ? farther_candidate(depth, candidates[0], candidates[1], radius_px) : kUnknownSide;
+  const std::size_t left = static_cast<std::size_t>(left_candidate(direction, farther));
+  return {candidates[left], candidates[1 - left]};
+}
+
+void emit(core::Skeleton& skeleton, Keypoint k, const cv::Point2d& pixel, const segment::Silhouette& person,
+          stereo::DepthLookup& depth) {
+  core::KeypointEstimate& e = skeleton[k];
+  e.found = true;
+  e.pixel = pixel;
+  core::DepthSource source = core::DepthSource::kNone;
+  if (const std::optional<cv::Point3d> point = depth.point_at(pixel, &source)) {
+    e.position_m = *point;
+    e.depth = source;
+    e.confidence = source == core::DepthSource::kDirect ? kConfidenceDirect : kConfidenceRoi;
+  } else if (person.disparity_px > 0) {
+    // No disparity near the point: the person's own depth (report 3.3 keeps the model whole).
+    e.position_m = depth.geometry().reproject(pixel, person.disparity_px);
+    e.depth = core::DepthSource::kBodyDepth;
+    e.confidence = kConfidenceBody;
+    depth.count_body_depth_fallback();
+  } else {
+    e.depth = core::DepthSource::kNone;
+    e.confidence = kConfidenceNoDepth;
+  }
+}
+
+}  // namespace
+
+PoseEstimator::PoseEstimator(const PoseOptions& options) : options_(options) {
+  const std::vector<std::string> errors = options.validate();
+  SMC_CHECK(errors.empty(), errors.front());
+}
+
+core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo::DepthLookup& depth,
+                                       core::Direction direction) const {
+  core::Skeleton skeleton;
+  if (!person.found || person.mask.empty() || person.bbox.empty()) return skeleton;
+  SMC_CHECK(person.mask.type() == CV_8UC1, "CV_8U silhouette mask expected");
+  const cv::Rect bbox = person.bbox & cv::Rect(0, 0, person.mask.cols, person.mask.rows);
+  Body body{person.mask, body_regions(person.mask, bbox), {}, {}, {}, 0};
+  if (body.regions.whole.area_px <= 0) return skeleton;
+  body.com = body.regions.whole.centroid;  // the waist (report 3.4, "Centre of Mass")
+  body.height_px = bbox.height;
+
+  const int max_level = options_.model_level == 0 ? core::kMaxModelLevel : options_.model_level;
+  std::array<cv::Point2d, core::kKeypointCount> at{};
+  auto set = [&at](Keypoint k, const cv::Point2d& p) { at[static_cast<std::size_t>(core::index_of(k))] = p; };
+
+  // Level 1: a vertical bar through the centre of mass from the highest to the lowest row.
+  int level = 1;
+  set(Keypoint::kWaist, body.com);
+  set(Keypoint::kAxisTop, {body.com.x, static_cast<double>(bbox.y)});
+  set(Keypoint::kAxisBottom, {body.com.x, static_cast<double>(box_bottom(bbox))});
+
+  // Level 2: one principal-axis bone over the region's extent; needs an elongated region.
+  body.axis = principal_axis(body.regions.whole);
+  if (max_level >= 2 && body.axis.valid && body.axis.elongation >= options_.min_elongation) {
+    body.extent = axis_extent(person.mask, bbox, body.com, body.axis.angle_rad);
+    if (body.extent.valid) {
+      body.height_px = body.extent.length_along();
+      const cv::Point2d d = axis_direction(body.axis.angle_rad);
+      cv::Point2d top = body.com + d * body.extent.min_along, bottom = body.com + d * body.extent.max_along;
+      if (top.y > bottom.y) std::swap(top, bottom);
+      set(Keypoint::kAxisTop, top);
+      set(Keypoint::kAxisBottom, bottom);
+      level = 2;
+    }
+  }
+
+  // Level 3: head, neck at neck_ratio of the way to it, and the lower bone to the lowest point.
+  if (max_level >= 3 && level == 2 && body.regions.lower.area_px > 0) {
+    if (const std::optional<cv::Point2d> head = find_head(body, options_)) {
+      set(Keypoint::kHead, *head);
+      set(Keypoint::kNeck, body.com + (*head - body.com) * options_.neck_ratio);
+      set(Keypoint::kLowerEnd, {body.regions.lower.centroid.x, static_cast<double>(box_bottom(bbox))});
+      level = 3;
+    }
+  }
+
+  // Level 4: the feet, left/right from the movement direction.
+  if (max_level >= 4 && level == 3) {
+    if (const std::optional<Pair> feet = find_feet(body, options_)) {
+      const Pair sides = left_right(*feet, depth, direction, body.height_px);
+      set(Keypoint::kFootLeft, sides[0]);
+      set(Keypoint::kFootRight, sides[1]);
+      level = 4;
+    }
+  }
+
+  // Level 5: the hips.
+  if (max_level >= 5 && level == 4) {
+    if (const std::optional<Pair> hips = find_hips(body, options_)) {
+      const Pair sides = left_right(*hips, depth, direction, body.height_px);
+      set(Keypoint::kHipLeft, sides[0]);
+      set(Keypoint::kHipRight, sides[1]);
+      level = 5;
+    }
+  }
+
+  skeleton.model_level = level;
+  for (const Keypoint k : core::keypoints_of_level(level)) {
+    emit(skeleton, k, at[static_cast<std::size_t>(core::index_of(k))], person, depth);
+  }
+  return skeleton;
+}
+
+}  // namespace smc::pose

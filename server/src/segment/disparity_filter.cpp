@@ -1,0 +1,106 @@
+#include "segment/disparity_filter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "segment/mask_stats.h"
+#include "stereo/matcher.h"
+
+namespace smc::segment {
+namespace {
+
+constexpr double kMinNearDepthM = 0.1;
+
+// Makes buffer an image-size zero mask again, clearing only what the previous call may have written.
+void clear(cv::Mat& buffer, const cv::Size& size, const cv::Rect& written) {
+  if (buffer.size() != size) {
+    buffer = cv::Mat::zeros(size, CV_8UC1);
+  } else if (!written.empty()) {
+    buffer(written).setTo(0);
+  }
+}
+
+}  // namespace
+
+DisparityBand band_around(double disparity_px, double depth_band_m, const stereo::RectifiedGeometry& geometry) {
+  DisparityBand band;
+  if (!(disparity_px > 0)) return band;
+  const double depth_m = geometry.depth_at_disparity(disparity_px);
+  const double far_px = geometry.disparity_at_depth(depth_m + depth_band_m);
+  const double near_px = geometry.disparity_at_depth(std::max(kMinNearDepthM, depth_m - depth_band_m));
+  band.low16 = std::max(1, static_cast<int>(std::ceil(far_px * stereo::kDisparityScale)));
+  band.high16 = static_cast<int>(std::min(32767.0, std::floor(near_px * stereo::kDisparityScale)));
+  return band;
+}
+
+DisparityFilter::DisparityFilter(int close_kernel_px)
+    : close_radius_px_(close_kernel_px / 2), grow_px_(close_kernel_px / 2 + 1) {}
+
+const cv::Mat& DisparityFilter::filter(const cv::Mat& disparity16, const cv::Rect& window, const DisparityBand& band,
+                                       const FloorPlane* floor, double floor_margin_m) {
+  const cv::Size size = disparity16.size();
+  const cv::Rect image(0, 0, size.width, size.height);
+  // Zero outside what this call writes, so that the clean-up on a sub-rectangle behaves as on the whole image.
+  clear(band_, size, written_);
+  for (cv::Mat* buffer : {&eroded_, &dilated_, &cleaned_}) clear(*buffer, size, region_rect_);
+  written_ = window & image;
+  region_rect_ = cv::Rect();
+  if (written_.empty() || band.empty()) return cleaned_;
+
+  cv::Mat band_window = band_(written_);
+  cv::inRange(disparity16(written_), cv::Scalar(band.low16), cv::Scalar(band.high16), band_window);
+  if (floor != nullptr && floor->valid()) remove_floor(disparity16, written_, band, *floor, floor_margin_m);
+  // The clean-up only needs the box of what is left (mostly the person), grown by the kernels' reach.
+  const cv::Rect left = mask_stats(band_, written_).bbox;
+  if (left.empty()) return cleaned_;
+  region_rect_ =
+      cv::Rect(left.x - grow_px_, left.y - grow_px_, left.width + 2 * grow_px_, left.height + 2 * grow_px_) & image;
+
+  // Opening (erode 3, dilate 3) then closing (dilate k, erode k), with the two dilations done as one.
+  morphology_.erode(band_, eroded_, region_rect_, 1);
+  morphology_.dilate(eroded_, dilated_, region_rect_, 1 + close_radius_px_);
+  morphology_.erode(dilated_, cleaned_, region_rect_, close_radius_px_);
+  return cleaned_;
+}
+
+void DisparityFilter::remove_floor(const cv::Mat& disparity16, const cv::Rect& window, const DisparityBand& band,
+                                   const FloorPlane& floor, double floor_margin_m) {
+  // height = H (d - d_floor) / d < margin  <=>  d < d_floor * H / (H - margin), H the camera height; and
+  // d < d_floor + k sigma for the floor's noise. Both thresholds are linear in u along a row and compared with
+  // the fixed-point disparity (vectorisable, no division).
+  const double camera_height_m = floor.camera_height_m();
+  const double margin_m = std::min(floor_margin_m, 0.5 * camera_height_m);
+  const double scale = stereo::kDisparityScale * camera_height_m / (camera_height_m - margin_m);
+  const auto noise16 = static_cast<float>(stereo::kDisparityScale * kFloorNoiseSigmas * floor.noise_px());
+  const double slope = floor.disparity_at(1, 0) - floor.disparity_at(0, 0);
+  const auto step_margin = static_cast<float>(scale * slope);
+  const auto step_noise = static_cast<float>(stereo::kDisparityScale * slope);
+  const int width = window.width;  // a local: stores through unsigned char* could alias window.width
+  const auto last = static_cast<float>(width - 1);
+  for (int v = window.y; v < window.y + window.height; ++v) {
+    unsigned char* m_row = band_.ptr<unsigned char>(v) + window.x;
+    const double floor_px = floor.disparity_at(window.x, v);
+    const auto start_margin = static_cast<float>(scale * floor_px);
+    const auto start_noise = static_cast<float>(stereo::kDisparityScale * floor_px) + noise16;
+    // The row's thresholds span [low, high]: rows whose threshold lies below the band (above the horizon, or
+    // the floor farther than the person) keep every pixel; rows above it lose every pixel (at or under the floor).
+    const float end_margin = start_margin + step_margin * last, end_noise = start_noise + step_noise * last;
+    const float low = std::max(std::min(start_margin, end_margin), std::min(start_noise, end_noise));
+    const float high = std::max({start_margin, end_margin, start_noise, end_noise});
+    if (high < static_cast<float>(band.low16)) continue;
+    if (low > static_cast<float>(band.high16)) {
+      std::memset(m_row, 0, static_cast<std::size_t>(width));
+      continue;
+    }
+    const short* d_row = disparity16.ptr<short>(v) + window.x;
+    for (int i = 0; i < width; ++i) {
+      const auto x = static_cast<float>(i);
+      const float threshold = std::max(start_margin + step_margin * x, start_noise + step_noise * x);
+      // Unconditional store: lets the compiler vectorise the row.
+      m_row[i] = static_cast<float>(d_row[i]) < threshold ? 0 : m_row[i];
+    }
+  }
+}
+
+}  // namespace smc::segment

@@ -1,0 +1,54 @@
+// Disparity filtering (report 3.2 step 4): inside a search window, keep the pixels whose disparity lies in a
+// band around the person's disparity (their depth +- depth_band_m), drop those within floor_margin_m of the
+// fitted floor plane or within kFloorNoiseSigmas of its measured disparity noise (whichever is more: a noisy
+// floor would otherwise survive in speckles that join the feet), then clean up with a 3x3 opening (isolated floor and speckle survivors) and a closing
+// (holes of the SAD disparity), both with square kernels so that open-then-close is erode 3, dilate 3 + k - 1,
+// erode k (the two dilations compose). Works on the window only; buffers are image-size and reused.
+// Thread-safety: not thread-safe (owns the buffers).
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "segment/binary_morphology.h"
+#include "segment/floor_plane.h"
+#include "stereo/rectification.h"
+
+namespace smc::segment {
+
+// Inclusive disparity range in OpenCV's fixed point (pixels * 16).
+struct DisparityBand {
+  int low16 = 1;
+  int high16 = 0;
+  bool contains(int disparity16) const { return disparity16 >= low16 && disparity16 <= high16; }
+  bool empty() const { return high16 < low16; }
+};
+
+// Disparities of the depths depth(disparity_px) +- depth_band_m (eq. 2.3); the near end is clamped to 0.1 m.
+DisparityBand band_around(double disparity_px, double depth_band_m, const stereo::RectifiedGeometry& geometry);
+
+inline constexpr double kFloorNoiseSigmas = 1.5;
+
+class DisparityFilter {
+ public:
+  explicit DisparityFilter(int close_kernel_px);
+
+  // Returns the cleaned region (CV_8U 0/255, image size, zero outside region_rect()); valid until the next call.
+  // floor: nullptr when the floor is not to be removed.
+  const cv::Mat& filter(const cv::Mat& disparity16, const cv::Rect& window, const DisparityBand& band,
+                        const FloorPlane* floor, double floor_margin_m);
+  // Everything non-zero in the region lies inside this rectangle (empty when the region is empty).
+  const cv::Rect& region_rect() const { return region_rect_; }
+
+ private:
+  void remove_floor(const cv::Mat& disparity16, const cv::Rect& window, const DisparityBand& band,
+                    const FloorPlane& floor, double floor_margin_m);
+
+  int close_radius_px_ = 0;
+  int grow_px_ = 0;
+  BinaryMorphology morphology_;
+  cv::Mat band_;                        // zero outside written_
+  cv::Mat eroded_, dilated_, cleaned_;  // zero outside region_rect_
+  cv::Rect written_, region_rect_;
+};
+
+}  // namespace smc::segment

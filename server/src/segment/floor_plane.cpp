@@ -1,0 +1,150 @@
+#include "segment/floor_plane.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "stereo/matcher.h"
+
+namespace smc::segment {
+namespace {
+
+constexpr double kLowerPartFraction = 0.45;  // sample the bottom 45 % of the rows, where the floor is
+constexpr int kSampleStridePx = 4;
+constexpr std::size_t kMaxSamples = 600;
+constexpr std::size_t kMinSamples = 40;
+constexpr int kIterations = 64;
+constexpr double kInlierPx = 0.5;        // SAD disparities on a slanted floor scatter by a few tenths of a pixel
+constexpr double kRefineInlierPx = 0.2;  // the least-squares passes tighten the band against biased neighbours
+constexpr double kNoiseWindowPx = 2.0;   // residuals beyond this are other surfaces, not floor noise
+constexpr double kMadToSigma = 1.4826;
+constexpr double kMinInlierRatio = 0.35;
+constexpr double kMinSlope = 0.005;  // d grows downward on a floor below the camera (b > 0); walls have b ~ 0
+constexpr double kMinCameraHeightM = 0.2, kMaxCameraHeightM = 10.0;
+constexpr double kSmoothing = 0.5;  // weight of a new fit against the previous model
+constexpr std::uint64_t kRansacSeed = 0x5eed5eedULL;
+
+// Plane d = a u + b v + c through three samples; false when they are (nearly) collinear in (u, v).
+bool plane_through(const cv::Point3f& p, const cv::Point3f& q, const cv::Point3f& r, cv::Vec3d& plane) {
+  const cv::Vec3d e1(q.x - p.x, q.y - p.y, q.z - p.z), e2(r.x - p.x, r.y - p.y, r.z - p.z);
+  const cv::Vec3d n = e1.cross(e2);
+  if (std::abs(n[2]) < 1.0) return false;  // |n_d| is twice the (u, v) triangle area: need >= 0.5 px^2
+  const double a = -n[0] / n[2], b = -n[1] / n[2];
+  plane = {a, b, p.z - a * p.x - b * p.y};
+  return true;
+}
+
+double residual(const cv::Vec3d& plane, const cv::Point3f& s) {
+  return std::abs(plane[0] * s.x + plane[1] * s.y + plane[2] - s.z);
+}
+
+// Least squares d = a u + b v + c over the samples within inlier_px of `plane`.
+bool refine(const std::vector<cv::Point3f>& samples, double inlier_px, cv::Vec3d& plane) {
+  cv::Matx33d ata = cv::Matx33d::zeros();
+  cv::Vec3d atb(0, 0, 0);
+  for (const cv::Point3f& s : samples) {
+    if (residual(plane, s) > inlier_px) continue;
+    const cv::Vec3d row(s.x, s.y, 1.0);
+    ata += row * row.t();
+    atb += row * static_cast<double>(s.z);
+  }
+  cv::Vec3d solved;
+  if (!cv::solve(ata, atb, solved, cv::DECOMP_CHOLESKY)) return false;
+  plane = solved;
+  return true;
+}
+
+}  // namespace
+
+void FloorPlane::reset() {
+  valid_ = false;
+  frames_since_fit_ = 0;
+}
+
+bool FloorPlane::update(const cv::Mat& disparity16, const stereo::RectifiedGeometry& geometry, const cv::Rect& exclude,
+                        int refresh_frames) {
+  ++frames_since_fit_;
+  if (valid_ && frames_since_fit_ < refresh_frames) return true;
+  frames_since_fit_ = 0;
+  cv::Vec3d plane;
+  double noise_px = 0;
+  if (!fit(disparity16, exclude, plane, noise_px)) return valid_;  // keep the previous model, if any
+  if (valid_) {
+    plane = (1.0 - kSmoothing) * cv::Vec3d(a_, b_, c_) + kSmoothing * plane;
+    noise_px = (1.0 - kSmoothing) * noise_px_ + kSmoothing * noise_px;
+  }
+  set_plane(plane, noise_px, geometry);
+  return valid_;
+}
+
+void FloorPlane::set_plane(const cv::Vec3d& plane, double noise_px, const stereo::RectifiedGeometry& g) {
+  const double f = g.focal_px;
+  const double nz = plane[0] * g.cx + plane[1] * g.cy + plane[2];
+  const double norm = std::sqrt(plane[0] * plane[0] * f * f + plane[1] * plane[1] * f * f + nz * nz);
+  const double scale = norm > 0 ? f * g.baseline_m / norm : 0.0;
+  if (scale < kMinCameraHeightM || scale > kMaxCameraHeightM) return;
+  a_ = plane[0];
+  b_ = plane[1];
+  c_ = plane[2];
+  camera_height_m_ = scale;
+  noise_px_ = noise_px;
+  valid_ = true;
+}
+
+bool FloorPlane::fit(const cv::Mat& disparity16, const cv::Rect& exclude, cv::Vec3d& plane, double& noise_px) {
+  samples_.clear();
+  const int first_row = static_cast<int>(disparity16.rows * (1.0 - kLowerPartFraction));
+  for (int v = first_row; v < disparity16.rows; v += kSampleStridePx) {
+    const short* row = disparity16.ptr<short>(v);
+    for (int u = kSampleStridePx / 2; u < disparity16.cols; u += kSampleStridePx) {
+      if (row[u] <= 0 || exclude.contains(cv::Point(u, v))) continue;
+      samples_.emplace_back(static_cast<float>(u), static_cast<float>(v),
+                            static_cast<float>(row[u]) / static_cast<float>(stereo::kDisparityScale));
+    }
+  }
+  if (samples_.size() < kMinSamples) return false;
+  if (samples_.size() > kMaxSamples) {
+    // Keep an evenly spread subset: every k-th sample.
+    const std::size_t step = (samples_.size() + kMaxSamples - 1) / kMaxSamples;
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < samples_.size(); i += step) samples_[kept++] = samples_[i];
+    samples_.resize(kept);
+  }
+
+  cv::RNG rng(kRansacSeed);  // fixed seed: the same frame always gives the same plane
+  const int n = static_cast<int>(samples_.size());
+  std::size_t best_inliers = 0;
+  cv::Vec3d best;
+  for (int iteration = 0; iteration < kIterations; ++iteration) {
+    cv::Vec3d candidate;
+    if (!plane_through(samples_[rng.uniform(0, n)], samples_[rng.uniform(0, n)], samples_[rng.uniform(0, n)],
+                       candidate)) {
+      continue;
+    }
+    if (candidate[1] < kMinSlope) continue;  // not floor-like: do not let a wall or the person win
+    std::size_t inliers = 0;
+    for (const cv::Point3f& s : samples_) inliers += residual(candidate, s) <= kInlierPx ? 1 : 0;
+    if (inliers > best_inliers) {
+      best_inliers = inliers;
+      best = candidate;
+    }
+  }
+  if (static_cast<double>(best_inliers) < kMinInlierRatio * n) return false;
+  // Two passes: the RANSAC band first, then a tighter one around the refined plane (pixels of a wall or of the
+  // person's feet next to the floor lie in the loose band and would tilt the fit).
+  if (!refine(samples_, kInlierPx, best) || !refine(samples_, kRefineInlierPx, best) || best[1] < kMinSlope) {
+    return false;
+  }
+  plane = best;
+  // Noise: the median absolute residual of the samples near the plane, as a standard deviation.
+  residuals_.clear();
+  for (const cv::Point3f& sample : samples_) {
+    const double r = residual(plane, sample);
+    if (r < kNoiseWindowPx) residuals_.push_back(static_cast<float>(r));
+  }
+  const auto middle = residuals_.begin() + static_cast<std::ptrdiff_t>(residuals_.size() / 2);
+  std::nth_element(residuals_.begin(), middle, residuals_.end());
+  noise_px = kMadToSigma * *middle;
+  return true;
+}
+
+}  // namespace smc::segment

@@ -1,0 +1,48 @@
+// The floor as a plane in disparity space, d = a*u + b*v + c (a plane of the scene maps to a plane of
+// (u, v, d)), so that floor pixels inside the person's disparity band can be removed (report 3.2 step 4 keeps
+// everything at the person's depth, and the floor at the feet is at that depth too). Fitted by RANSAC with a
+// fixed-seed generator over a subsample of the valid disparities in the lower part of the image, refreshed
+// every few frames and smoothed; rejected unless it slopes like a floor seen from above. The fit also measures
+// the disparity noise of the floor (SAD on a slanted, textured floor scatters by several tenths of a pixel),
+// so that the floor can be removed with a margin that covers it.
+// Thread-safety: not thread-safe (keeps the model and sample buffers).
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+#include "stereo/rectification.h"
+
+namespace smc::segment {
+
+class FloorPlane {
+ public:
+  // Fits when the model is invalid or refresh_frames frames have passed since the last fit. Samples inside
+  // `exclude` (the last person's box) are skipped. Returns valid().
+  bool update(const cv::Mat& disparity16, const stereo::RectifiedGeometry& geometry, const cv::Rect& exclude,
+              int refresh_frames);
+  bool valid() const { return valid_; }
+  void reset();
+
+  double disparity_at(double u, double v) const { return a_ * u + b_ * v + c_; }
+  // Height of the camera above the floor, f*B / |n| with n = (a f, b f, a cx + b cy + c) the plane's normal in
+  // the camera frame. A pixel with disparity d is camera_height_m() * (d - disparity_at(u, v)) / d above it.
+  double camera_height_m() const { return camera_height_m_; }
+  // Robust standard deviation (1.4826 MAD) of the floor's disparities about the plane, pixels.
+  double noise_px() const { return noise_px_; }
+
+ private:
+  bool fit(const cv::Mat& disparity16, const cv::Rect& exclude, cv::Vec3d& plane, double& noise_px);
+  void set_plane(const cv::Vec3d& plane, double noise_px, const stereo::RectifiedGeometry& geometry);
+
+  bool valid_ = false;
+  int frames_since_fit_ = 0;
+  double a_ = 0, b_ = 0, c_ = 0;
+  double camera_height_m_ = 0;
+  double noise_px_ = 0;
+  std::vector<cv::Point3f> samples_;  // (u, v, d) reused between fits
+  std::vector<float> residuals_;
+};
+
+}  // namespace smc::segment

@@ -1,0 +1,173 @@
+#include "segment/segmenter.h"
+
+#include <cmath>
+
+#include "core/check.h"
+#include "segment/mask_stats.h"
+#include "segment/silhouette.h"
+#include "stereo/depth_lookup.h"
+#include "stereo/matcher.h"
+
+namespace smc::segment {
+namespace {
+
+constexpr double kSeedQuantile = 0.75;  // of the disparities under the motion mask: the nearest surface
+constexpr int kMinSeedSamples = 10;
+
+const SegmentOptions& checked(const SegmentOptions& options) {
+  const std::vector<std::string> errors = options.validate();
+  SMC_CHECK(errors.empty(), errors.front());
+  return options;
+}
+
+}  // namespace
+
+Segmenter::Segmenter(const SegmentOptions& options, const stereo::StereoOptions& stereo_options,
+                     const stereo::RectifiedGeometry& geometry)
+    : options_(checked(options)),
+      stereo_options_(stereo_options),
+      geometry_(geometry),
+      difference_(options.difference_threshold),
+      filter_(options.close_kernel_px) {}
+
+void Segmenter::reset() {
+  difference_.reset();
+  floor_.reset();
+  memory_ = Memory{};
+  previous_disparity16_.release();
+  result_ = SegmentationResult{};
+}
+
+cv::Rect Segmenter::grown_window(const cv::Rect& box) const {
+  const int margin = static_cast<int>(std::lround(options_.search_margin * box.height));
+  const cv::Rect grown(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin);
+  return grown & cv::Rect(0, 0, image_size_.width, image_size_.height);
+}
+
+std::optional<double> Segmenter::motion_disparity(const cv::Mat& motion, const cv::Rect& box,
+                                                  const cv::Mat& previous_disparity16) {
+  // The motion mask marks the mover where it was in frame n-1 (eq. 2.8), so its disparity is read from frame
+  // n-1. Mostly those pixels are the mover; the others are what it uncovers or, for a limb swinging back and
+  // forth, where it was two frames ago: background, always farther. So the upper quartile, not the mean.
+  const int max16 = (stereo_options_.min_disparity + stereo_options_.num_disparities) * stereo::kDisparityScale;
+  histogram_.assign(static_cast<std::size_t>(max16 + 1), 0);
+  int count = 0;
+  for (int y = box.y; y < box.y + box.height; ++y) {
+    const unsigned char* m_row = motion.ptr<unsigned char>(y);
+    const short* d_row = previous_disparity16.ptr<short>(y);
+    for (int x = box.x; x < box.x + box.width; ++x) {
+      if (m_row[x] == 0 || d_row[x] <= 0 || d_row[x] > max16) continue;
+      ++histogram_[static_cast<std::size_t>(d_row[x])];
+      ++count;
+    }
+  }
+  if (count < kMinSeedSamples) return std::nullopt;
+  const int wanted = static_cast<int>(std::ceil(kSeedQuantile * count));
+  int seen = 0;
+  for (std::size_t d = 0; d < histogram_.size(); ++d) {
+    seen += histogram_[d];
+    if (seen >= wanted) return static_cast<double>(d) / stereo::kDisparityScale;
+  }
+  return std::nullopt;  // unreachable: the histogram holds count values
+}
+
+bool Segmenter::motion_seed(const cv::Mat& motion, const cv::Mat& previous_disparity16, Seed& seed) {
+  const MaskStats stats = mask_stats(motion, cv::Rect(0, 0, motion.cols, motion.rows));  // eq. 3.1, 3.2
+  const double fraction = stats.count / static_cast<double>(motion.total());
+  // Too little is noise; too much is a global change (illumination, camera shake), not a person.
+  if (stats.count == 0 || fraction < options_.min_motion_fraction || fraction > options_.max_motion_fraction) {
+    return false;
+  }
+  seed.com_px = stats.com_px;
+  std::optional<double> disparity_px = motion_disparity(motion, stats.bbox, previous_disparity16);
+  if (!disparity_px) {
+    // Too few moving pixels with a disparity (a textureless mover): the ROI look-up at the centre (report 3.3).
+    stereo::DepthLookup plain(previous_disparity16, geometry_, stereo_options_);
+    if (const std::optional<stereo::DepthSample> sample = plain.disparity_at(seed.com_px)) {
+      disparity_px = sample->disparity_px;
+    }
+  }
+  if (!disparity_px || !(*disparity_px > 0)) return false;
+  seed.disparity_px = *disparity_px;
+  seed.window = grown_window(stats.bbox);
+  // The remembered body too, so that it is segmented whole even when only an arm moves.
+  if (memory_.valid) seed.window |= grown_window(memory_.bbox);
+  seed.from_motion = true;
+  return true;
+}
+
+bool Segmenter::memory_seed(Seed& seed) const {
+  if (!memory_.valid || memory_.frames_without_motion >= options_.memory_frames) return false;
+  seed.com_px = memory_.com_px;
+  seed.disparity_px = memory_.disparity_px;
+  seed.window = grown_window(memory_.bbox);
+  seed.from_motion = false;
+  return true;
+}
+
+bool Segmenter::segment_from(const Seed& seed, const cv::Mat& motion, const cv::Mat& disparity16, Silhouette& person) {
+  const DisparityBand band = band_around(seed.disparity_px, options_.depth_band_m, geometry_);
+  const FloorPlane* floor = result_.floor_valid ? &floor_ : nullptr;
+  const cv::Mat& region = filter_.filter(disparity16, seed.window, band, floor, options_.floor_margin_m);
+
+  const int min_area_px =
+      std::max(1, static_cast<int>(std::ceil(options_.min_person_fraction * static_cast<double>(motion.total()))));
+  cv::Mat mask = cv::Mat::zeros(image_size_, CV_8UC1);
+  const cv::Mat seed_motion = seed.from_motion ? motion : cv::Mat();
+  cv::Rect kept_box;
+  const cv::Rect remembered = memory_.valid ? memory_.bbox : cv::Rect();
+  if (selector_.select(region, filter_.region_rect(), seed.window, seed_motion, seed.com_px, remembered,
+                       memory_.area_px, min_area_px, mask, kept_box) == 0) {
+    return false;
+  }
+  describe_mask(mask, kept_box, person);
+  if (!person.found) return false;
+  person.disparity_px = median_disparity(disparity16, mask, person.bbox, band, histogram_).value_or(seed.disparity_px);
+  person.depth_m = geometry_.depth_at_disparity(person.disparity_px);
+  person.mask = mask;
+  return true;
+}
+
+const SegmentationResult& Segmenter::segment(const cv::Mat& left_gray, const cv::Mat& disparity16) {
+  SMC_CHECK(left_gray.type() == CV_8UC1, "grey 8-bit image expected, type " << left_gray.type());
+  SMC_CHECK(disparity16.type() == CV_16SC1, "CV_16S disparity expected, type " << disparity16.type());
+  SMC_CHECK(left_gray.size() == disparity16.size(), left_gray.size() << " vs " << disparity16.size());
+  if (left_gray.size() != image_size_) {
+    reset();
+    image_size_ = left_gray.size();
+  }
+  result_.people.clear();
+
+  difference_.push(left_gray);
+  const cv::Mat& motion = difference_.motion();
+  result_.motion_mask = motion.clone();  // a fresh buffer: previews may hold it while the next frame runs
+  result_.floor_valid =
+      options_.remove_floor &&
+      floor_.update(disparity16, geometry_, memory_.valid ? memory_.bbox : cv::Rect(), options_.floor_refresh_frames);
+
+  // One person for now (report 5.1); each seed is tried in turn, motion first.
+  Silhouette person;
+  Seed seed;
+  bool found = difference_.ready() && !previous_disparity16_.empty() &&
+               motion_seed(motion, previous_disparity16_, seed) && segment_from(seed, motion, disparity16, person);
+  if (found) {
+    memory_.frames_without_motion = 0;
+  } else if (memory_seed(seed)) {
+    ++memory_.frames_without_motion;
+    found = segment_from(seed, motion, disparity16, person);
+  } else {
+    memory_.valid = false;
+  }
+  if (found) {
+    memory_.valid = true;
+    memory_.com_px = person.com_px;
+    memory_.disparity_px = person.disparity_px;
+    memory_.bbox = person.bbox;
+    memory_.area_px = person.area_px;
+    result_.people.push_back(std::move(person));
+  }
+  disparity16.copyTo(previous_disparity16_);
+  return result_;
+}
+
+}  // namespace smc::segment

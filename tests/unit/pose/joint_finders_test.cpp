@@ -1,0 +1,72 @@
+#include "pose/joint_finders.h"
+
+#include <gtest/gtest.h>
+
+#include "pose/moments.h"
+#include "unit/pose/figures.h"
+
+namespace smc::pose {
+namespace {
+
+TEST(FarthestLowerPixels, AreTheTipsOfAnInvertedV) {
+  const cv::Point tip_left(125, 200), tip_right(195, 200);
+  const cv::Mat mask = test::draw_inverted_v(tip_left, tip_right);
+  const cv::Rect bbox = cv::boundingRect(mask);
+  const BodyRegions regions = body_regions(mask, bbox);
+  const auto feet = farthest_lower_pixels(mask, bbox, regions.whole.centroid, regions.split_row);  // eq. 3.8, 3.9
+  ASSERT_TRUE(feet[0] && feet[1]);
+  EXPECT_LE(cv::norm(cv::Point2d(*feet[0]) - cv::Point2d(tip_left)), 2.0) << *feet[0];
+  EXPECT_LE(cv::norm(cv::Point2d(*feet[1]) - cv::Point2d(tip_right)), 2.0) << *feet[1];
+}
+
+TEST(FarthestLowerPixels, OnlyLookBelowTheCentreOfMass) {
+  // A T: the bar's ends are the farthest pixels overall, but they lie above the centre of mass.
+  cv::Mat mask = cv::Mat::zeros(test::kImageSize, CV_8UC1);
+  cv::rectangle(mask, cv::Rect(40, 50, 240, 10), cv::Scalar(255), cv::FILLED);
+  cv::rectangle(mask, cv::Rect(155, 60, 10, 100), cv::Scalar(255), cv::FILLED);
+  const cv::Rect bbox = cv::boundingRect(mask);
+  const BodyRegions regions = body_regions(mask, bbox);
+  const auto feet = farthest_lower_pixels(mask, bbox, regions.whole.centroid, regions.split_row);
+  ASSERT_TRUE(feet[0] && feet[1]);
+  EXPECT_EQ(feet[0]->y, 159);
+  EXPECT_EQ(feet[1]->y, 159);
+  EXPECT_LE(feet[0]->x, regions.whole.centroid.x);
+  EXPECT_GE(feet[1]->x, regions.whole.centroid.x);
+}
+
+TEST(LocalCentroid, MovesATipTowardTheFoot) {
+  const cv::Mat mask = test::draw_inverted_v();
+  const cv::Point2d refined = local_centroid(mask, {125, 200}, 8.0);
+  EXPECT_GT(refined.x, 125);  // up the leg, toward the apex
+  EXPECT_LT(refined.y, 200);
+  EXPECT_LE(cv::norm(refined - cv::Point2d(125, 200)), 8.0);
+  EXPECT_TRUE(inside(mask, refined));
+}
+
+TEST(MarchToEdge, WalksOverSmallHolesButStopsAtTheEdge) {
+  cv::Mat mask = cv::Mat::zeros(100, 100, CV_8UC1);
+  cv::rectangle(mask, cv::Rect(45, 20, 10, 61), cv::Scalar(255), cv::FILLED);  // rows 20..80
+  mask(cv::Rect(45, 40, 10, 2)).setTo(0);                                      // a 2-row hole
+  const auto top = march_to_edge(mask, {50, 70}, {0, -1}, 3.0);
+  ASSERT_TRUE(top);
+  EXPECT_NEAR(top->y, 20, 0.5);
+  const auto stopped = march_to_edge(mask, {50, 70}, {0, -1}, 1.0);  // the hole is wider than one pixel
+  ASSERT_TRUE(stopped);
+  EXPECT_NEAR(stopped->y, 42, 0.5);
+  EXPECT_FALSE(march_to_edge(mask, {10, 70}, {0, -1}, 3.0));  // never inside
+  // Starting below the body, as a centre of mass between spread legs does.
+  const auto from_below = march_to_edge(mask, {50, 95}, {0, -1}, 3.0, 20.0);
+  ASSERT_TRUE(from_below);
+  EXPECT_NEAR(from_below->y, 20, 0.5);
+}
+
+TEST(OnImageBorder, IsTheOutermostRing) {
+  const cv::Mat mask = cv::Mat::zeros(50, 60, CV_8UC1);
+  EXPECT_TRUE(on_image_border(mask, {0, 10}));
+  EXPECT_TRUE(on_image_border(mask, {10, 49}));
+  EXPECT_TRUE(on_image_border(mask, {59, 10}));
+  EXPECT_FALSE(on_image_border(mask, {1, 48}));
+}
+
+}  // namespace
+}  // namespace smc::pose

@@ -1,0 +1,311 @@
+#include "pose/pose_estimator.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cstdio>
+
+#include "core/check.h"
+#include "segment/silhouette.h"
+#include "unit/pose/figures.h"
+#include "unit/segment/test_geometry.h"
+
+namespace smc::pose {
+namespace {
+
+using core::Direction;
+using core::Keypoint;
+
+constexpr double kPersonPx = 8.375;  // 3.5 m from a 12 cm, f = 246 px rig, in 1/16 px steps
+
+class PoseFixture : public ::testing::Test {
+ protected:
+  core::Skeleton estimate(const cv::Mat& mask, const PoseOptions& options = {},
+                          Direction direction = Direction::kStationary) {
+    person_ = segment::silhouette_from_mask(mask, kPersonPx, geometry_);
+    if (disparity_.empty()) disparity_ = test::constant_disparity(geometry_.image_size, kPersonPx);
+    depth_.emplace(disparity_, geometry_, stereo::StereoOptions{}, person_.mask);
+    return PoseEstimator(options).estimate(person_, *depth_, direction);
+  }
+
+  PoseOptions forced(int level) const {
+    PoseOptions options;
+    options.model_level = level;
+    return options;
+  }
+
+  // Every found key point lies in the silhouette's box grown by 2 px, and exactly the level's points are found.
+  void expect_consistent(const core::Skeleton& s) const {
+    const std::span<const Keypoint> expected = core::keypoints_of_level(s.model_level);
+    cv::Rect2d near_box(person_.bbox);
+    near_box = cv::Rect2d(near_box.x - 2, near_box.y - 2, near_box.width + 4, near_box.height + 4);
+    for (int i = 0; i < core::kKeypointCount; ++i) {
+      const auto k = static_cast<Keypoint>(i);
+      const bool in_level = std::find(expected.begin(), expected.end(), k) != expected.end();
+      EXPECT_EQ(s[k].found, in_level) << core::name_of(k) << " at level " << s.model_level;
+      if (s[k].found) {
+        EXPECT_TRUE(near_box.contains(s[k].pixel)) << core::name_of(k) << " " << s[k].pixel;
+      }
+    }
+  }
+
+  // Distance from p to the nearest silhouette pixel (0 inside).
+  double distance_to_mask(const cv::Point2d& p) const {
+    cv::Mat outside, distance;
+    cv::bitwise_not(person_.mask, outside);
+    cv::distanceTransform(outside, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    const cv::Point q(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+    return distance.at<float>(q);
+  }
+
+  stereo::RectifiedGeometry geometry_ = test::make_geometry();
+  cv::Mat disparity_;
+  segment::Silhouette person_;
+  std::optional<stereo::DepthLookup> depth_;
+};
+
+TEST_F(PoseFixture, NoPersonIsLevelZero) {
+  const core::Skeleton s = estimate(cv::Mat::zeros(test::kImageSize, CV_8UC1));
+  EXPECT_EQ(s.model_level, 0);
+  for (const core::KeypointEstimate& e : s.points) EXPECT_FALSE(e.found);
+}
+
+TEST_F(PoseFixture, StickFigureGivesLevelFiveWithEveryJointInside) {
+  const test::StickFigure figure;
+  const core::Skeleton s = estimate(test::draw_stick_figure(figure));
+  ASSERT_EQ(s.model_level, 5);
+  expect_consistent(s);
+  for (const Keypoint k : {Keypoint::kHead, Keypoint::kNeck, Keypoint::kWaist, Keypoint::kHipLeft, Keypoint::kHipRight,
+                           Keypoint::kFootLeft, Keypoint::kFootRight}) {
+    EXPECT_LE(distance_to_mask(s[k].pixel), 1.0) << core::name_of(k) << " " << s[k].pixel;
+  }
+}
+
+TEST_F(PoseFixture, HeadOfAStickFigureIsNearTheHeadCentre) {
+  const test::StickFigure figure;
+  const core::Skeleton s = estimate(test::draw_stick_figure(figure));
+  ASSERT_GE(s.model_level, 3);
+  // The top is found exactly; the centre is top + head_offset_ratio * body height (0.065 * 162 = 10.5 px
+  // against the drawn head's 12 px semi-axis).
+  EXPECT_NEAR(s[Keypoint::kHead].pixel.x, figure.head_centre.x, 1.0);
+  EXPECT_NEAR(s[Keypoint::kHead].pixel.y, figure.head_centre.y, 2.5);
+  // The neck at 75 % of the way from the waist to the head.
+  const cv::Point2d waist = s[Keypoint::kWaist].pixel, head = s[Keypoint::kHead].pixel;
+  EXPECT_LT(cv::norm(s[Keypoint::kNeck].pixel - (waist + 0.75 * (head - waist))), 1e-9);
+}
+
+TEST_F(PoseFixture, WaistIsTheCentreOfMass) {
+  const cv::Mat mask = test::draw_stick_figure();
+  const core::Skeleton s = estimate(mask);
+  const cv::Moments m = cv::moments(mask, true);
+  EXPECT_NEAR(s[Keypoint::kWaist].pixel.x, m.m10 / m.m00, 1e-6);
+  EXPECT_NEAR(s[Keypoint::kWaist].pixel.y, m.m01 / m.m00, 1e-6);
+}
+
+TEST_F(PoseFixture, FeetOfAStickFigureAreAtItsFeet) {
+  const test::StickFigure figure;
+  const core::Skeleton s = estimate(test::draw_stick_figure(figure));  // stationary: left at larger x
+  ASSERT_GE(s.model_level, 4);
+  // The extreme pixel is the outer corner of the sole; the refinement pulls it toward the foot's centre.
+  EXPECT_LE(cv::norm(s[Keypoint::kFootRight].pixel - cv::Point2d(figure.left_foot_centre)), 5.0)
+      << s[Keypoint::kFootRight].pixel;
+  EXPECT_LE(cv::norm(s[Keypoint::kFootLeft].pixel - cv::Point2d(figure.right_foot_centre)), 5.0)
+      << s[Keypoint::kFootLeft].pixel;
+}
+
+TEST_F(PoseFixture, FeetOfAnInvertedVAreAtItsTips) {
+  const cv::Point tip_left(125, 200), tip_right(195, 200);
+  PoseOptions options;
+  options.model_level = 4;
+  const core::Skeleton s = estimate(test::draw_inverted_v(tip_left, tip_right), options, Direction::kFrontToBack);
+  ASSERT_EQ(s.model_level, 4);  // the apex is the "head"; the centre of mass lies between the legs
+  expect_consistent(s);
+  // Refined within 0.05 body heights of the tips, moved up toward the leg (front_to_back: left at smaller x).
+  const double radius = 0.05 * person_.bbox.height + 1.0;
+  EXPECT_LE(cv::norm(s[Keypoint::kFootLeft].pixel - cv::Point2d(tip_left)), radius);
+  EXPECT_LE(cv::norm(s[Keypoint::kFootRight].pixel - cv::Point2d(tip_right)), radius);
+  EXPECT_LT(s[Keypoint::kFootLeft].pixel.y, tip_left.y);
+  EXPECT_LT(s[Keypoint::kFootRight].pixel.y, tip_right.y);
+}
+
+TEST_F(PoseFixture, HipsAreInsideTheTorsoOnBothSides) {
+  const test::StickFigure figure;
+  const core::Skeleton s = estimate(test::draw_stick_figure(figure));
+  ASSERT_EQ(s.model_level, 5);
+  const cv::Point2d left = s[Keypoint::kHipLeft].pixel, right = s[Keypoint::kHipRight].pixel;
+  EXPECT_GT(left.x, right.x);  // facing the camera
+  // Torso columns 148..172: the edges moved halfway in toward the centre of mass.
+  const double waist_x = s[Keypoint::kWaist].pixel.x;
+  EXPECT_NEAR(right.x, 148 + 0.5 * (waist_x - 148), 1.0);
+  EXPECT_NEAR(left.x, 172 + 0.5 * (waist_x - 172), 1.0);
+  EXPECT_NEAR(left.y, s[Keypoint::kWaist].pixel.y, 0.5);  // on the scan through the centre of mass
+  EXPECT_NEAR(right.y, s[Keypoint::kWaist].pixel.y, 0.5);
+  EXPECT_TRUE(figure.torso.contains(cv::Point(left)));
+  EXPECT_TRUE(figure.torso.contains(cv::Point(right)));
+}
+
+TEST_F(PoseFixture, LegsCutOffByTheFrameFallBackToLevelThree) {
+  // Shifted down by 60 px, the legs leave the image: the farthest pixels lie on its last row.
+  const core::Skeleton s = estimate(test::draw_stick_figure({}, 60));
+  EXPECT_EQ(s.model_level, 3);
+  expect_consistent(s);
+  EXPECT_EQ(s[Keypoint::kLowerEnd].pixel.y, 239);
+}
+
+TEST_F(PoseFixture, FeetTooCloseToTheWaistFallBackToLevelThree) {
+  PoseOptions options;
+  options.min_leg_ratio = 0.6;  // the drawn legs are shorter than 0.6 of the body height below the waist
+  const core::Skeleton s = estimate(test::draw_stick_figure(), options);
+  EXPECT_EQ(s.model_level, 3);
+  expect_consistent(s);
+  // Level 3's lower bone ends at the lowest row, at the lower body's centroid column.
+  EXPECT_EQ(s[Keypoint::kLowerEnd].pixel.y, 199);
+  EXPECT_NEAR(s[Keypoint::kLowerEnd].pixel.x, 160, 1.0);
+}
+
+TEST_F(PoseFixture, NoCentreOfMassInsideMeansNoHipsLevelFour) {
+  const core::Skeleton s = estimate(test::draw_inverted_v());
+  EXPECT_EQ(s.model_level, 4);
+  expect_consistent(s);
+}
+
+TEST_F(PoseFixture, DiscIsLevelOne) {
+  const core::Skeleton s = estimate(test::draw_disc());
+  ASSERT_EQ(s.model_level, 1);
+  expect_consistent(s);
+  // A vertical bar through the centre of mass from the highest to the lowest row.
+  EXPECT_NEAR(s[Keypoint::kAxisTop].pixel.x, 160, 0.01);
+  EXPECT_EQ(s[Keypoint::kAxisTop].pixel.y, 80);
+  EXPECT_NEAR(s[Keypoint::kAxisBottom].pixel.x, 160, 0.01);
+  EXPECT_EQ(s[Keypoint::kAxisBottom].pixel.y, 160);
+}
+
+TEST_F(PoseFixture, HorizontalBarIsLevelTwoAlongItsAxis) {
+  const core::Skeleton s = estimate(test::draw_horizontal_bar());
+  ASSERT_EQ(s.model_level, 2);  // elongated, but no head above the waist
+  expect_consistent(s);
+  // The bone spans the bar's extent along its (horizontal) principal axis.
+  const cv::Point2d a = s[Keypoint::kAxisTop].pixel, b = s[Keypoint::kAxisBottom].pixel;
+  EXPECT_NEAR(std::min(a.x, b.x), 80, 0.5);
+  EXPECT_NEAR(std::max(a.x, b.x), 239, 0.5);
+  EXPECT_NEAR(a.y, 121.5, 0.5);
+  EXPECT_NEAR(b.y, 121.5, 0.5);
+}
+
+TEST_F(PoseFixture, ForcedLevelsAreRespected) {
+  const cv::Mat mask = test::draw_stick_figure();
+  for (int level = 1; level <= 5; ++level) {
+    const core::Skeleton s = estimate(mask, forced(level));
+    EXPECT_EQ(s.model_level, level);
+    expect_consistent(s);
+  }
+  // Level 2 on the upright figure: a bone along the vertical axis from the head top to the feet.
+  const core::Skeleton two = estimate(mask, forced(2));
+  EXPECT_NEAR(two[Keypoint::kAxisTop].pixel.y, test::StickFigure{}.top(), 1.5);
+  EXPECT_NEAR(two[Keypoint::kAxisBottom].pixel.y, 199, 1.5);
+}
+
+TEST_F(PoseFixture, ForcedLevelFallsBackWhenItsInputsAreMissing) {
+  const core::Skeleton s = estimate(test::draw_disc(), forced(5));
+  EXPECT_EQ(s.model_level, 1);
+  expect_consistent(s);
+}
+
+TEST_F(PoseFixture, LeftAndRightFollowTheMovementDirection) {
+  const test::StickFigure figure;
+  const cv::Mat mask = test::draw_stick_figure(figure);
+  // The image-right leg is nearer the camera (larger disparity): a person seen from their side.
+  disparity_ = test::constant_disparity(geometry_.image_size, kPersonPx);
+  disparity_(cv::Rect(160, 132, 160, 108)).setTo(test::to_fixed(kPersonPx + 0.5));
+  auto foot_left_x = [&](Direction d) { return estimate(mask, {}, d)[Keypoint::kFootLeft].pixel.x; };
+  EXPECT_GT(foot_left_x(Direction::kBackToFront), 160);  // toward the camera: left at larger x
+  EXPECT_GT(foot_left_x(Direction::kStationary), 160);   // assumed facing the camera
+  EXPECT_LT(foot_left_x(Direction::kFrontToBack), 160);  // away: left at smaller x
+  EXPECT_LT(foot_left_x(Direction::kLeftToRight), 160);  // the farther (image-left) foot is the left
+  EXPECT_GT(foot_left_x(Direction::kRightToLeft), 160);  // the farther foot is the right
+  const core::Skeleton s = estimate(mask, {}, Direction::kRightToLeft);
+  EXPECT_GT(s[Keypoint::kFootRight].position_m.z, s[Keypoint::kFootLeft].position_m.z);
+}
+
+TEST_F(PoseFixture, ThreeDimensionsComeFromTheDisparityWithConfidence) {
+  const cv::Mat mask = test::draw_stick_figure();
+  const core::Skeleton s = estimate(mask);
+  ASSERT_EQ(s.model_level, 5);
+  const double depth_m = geometry_.depth_at_disparity(kPersonPx);
+  for (const Keypoint k : core::keypoints_of_level(5)) {
+    EXPECT_NEAR(s[k].position_m.z, depth_m, 1e-6) << core::name_of(k);
+    const cv::Point3d expected = geometry_.reproject(s[k].pixel, kPersonPx);
+    EXPECT_LT(cv::norm(s[k].position_m - expected), 1e-9);
+    if (s[k].depth == core::DepthSource::kDirect) {
+      EXPECT_DOUBLE_EQ(s[k].confidence, 1.0);
+    } else {
+      EXPECT_EQ(s[k].depth, core::DepthSource::kRoiAverage) << core::name_of(k);
+      EXPECT_DOUBLE_EQ(s[k].confidence, 0.8);
+    }
+  }
+}
+
+TEST_F(PoseFixture, HolesInTheDisparityUseTheRoiThenTheBodyDepth) {
+  const cv::Mat mask = test::draw_stick_figure();
+  disparity_ = cv::Mat::zeros(geometry_.image_size, CV_16SC1);
+  disparity_(cv::Rect(0, 0, 320, 60)).setTo(test::to_fixed(kPersonPx));  // only the head has disparity
+  disparity_(cv::Rect(155, 44, 11, 11)).setTo(0);  // but not at or next to the head key point itself
+  const core::Skeleton s = estimate(mask);
+  ASSERT_EQ(s.model_level, 5);
+  EXPECT_EQ(s[Keypoint::kHead].depth, core::DepthSource::kRoiAverage);
+  EXPECT_EQ(s[Keypoint::kFootLeft].depth, core::DepthSource::kBodyDepth);
+  EXPECT_DOUBLE_EQ(s[Keypoint::kFootLeft].confidence, 0.5);
+  EXPECT_NEAR(s[Keypoint::kFootLeft].position_m.z, geometry_.depth_at_disparity(kPersonPx), 1e-9);
+  int body = 0;
+  for (const Keypoint k : core::keypoints_of_level(5)) body += s[k].depth == core::DepthSource::kBodyDepth ? 1 : 0;
+  EXPECT_EQ(depth_->stats().body_depth, body);
+  EXPECT_GE(body, 4);
+}
+
+TEST_F(PoseFixture, TiltedFigureKeepsItsJointsInside) {
+  // The whole figure rotated by 15 degrees: the axis-based searches follow it.
+  cv::Mat upright = test::draw_stick_figure(), tilted;
+  const cv::Mat rotation = cv::getRotationMatrix2D({160, 120}, 15, 1.0);
+  cv::warpAffine(upright, tilted, rotation, upright.size(), cv::INTER_NEAREST);
+  const core::Skeleton s = estimate(tilted);
+  ASSERT_GE(s.model_level, 4);
+  expect_consistent(s);
+  for (const Keypoint k : core::keypoints_of_level(s.model_level)) {
+    EXPECT_LE(distance_to_mask(s[k].pixel), 1.5) << core::name_of(k) << " " << s[k].pixel;
+  }
+  // The head follows the tilt: the rotated head centre.
+  const cv::Point2d head = s[Keypoint::kHead].pixel;
+  const cv::Matx23d r(rotation);
+  const cv::Point2d rotated_head(r(0, 0) * 160 + r(0, 1) * 50 + r(0, 2), r(1, 0) * 160 + r(1, 1) * 50 + r(1, 2));
+  EXPECT_LE(cv::norm(head - rotated_head), 4.0) << head << " vs " << rotated_head;
+}
+
+TEST_F(PoseFixture, IsFastAt320x240) {
+  // Segmentation, pose and metrics share well under 1 ms of the 5 ms frame budget; the bound is loose for a
+  // shared machine and the measured time is printed.
+  const cv::Mat mask = test::draw_stick_figure();
+  estimate(mask);
+  const PoseEstimator estimator{PoseOptions{}};
+  constexpr int kRuns = 500;
+  const auto start = std::chrono::steady_clock::now();
+  int levels = 0;
+  for (int i = 0; i < kRuns; ++i) levels += estimator.estimate(person_, *depth_, Direction::kLeftToRight).model_level;
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / kRuns;
+  std::printf("pose: %.3f ms per person\n", ms);
+  EXPECT_EQ(levels, 5 * kRuns);
+  EXPECT_LT(ms, 0.5);
+}
+
+TEST(PoseOptions, ValidateNamesTheField) {
+  PoseOptions options;
+  EXPECT_TRUE(options.validate().empty());
+  options.model_level = 7;
+  const std::vector<std::string> errors = options.validate();
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("pose.model_level"), std::string::npos);
+  EXPECT_THROW(PoseEstimator estimator(options), core::CheckFailure);
+}
+
+}  // namespace
+}  // namespace smc::pose

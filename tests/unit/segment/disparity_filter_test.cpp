@@ -1,0 +1,47 @@
+#include "segment/disparity_filter.h"
+
+#include <gtest/gtest.h>
+
+#include "unit/segment/test_geometry.h"
+
+namespace smc::segment {
+namespace {
+
+TEST(DisparityBand, CoversTheDepthsAroundThePerson) {
+  const stereo::RectifiedGeometry g = test::make_geometry();
+  const DisparityBand band = band_around(8.0, 0.6, g);
+  const double depth_m = g.depth_at_disparity(8.0);
+  EXPECT_NEAR(band.low16 / 16.0, g.disparity_at_depth(depth_m + 0.6), 1.0 / 16);
+  EXPECT_NEAR(band.high16 / 16.0, g.disparity_at_depth(depth_m - 0.6), 1.0 / 16);
+  EXPECT_TRUE(band.contains(test::to_fixed(8.0)));
+  EXPECT_FALSE(band.contains(test::to_fixed(3.0)));
+  EXPECT_FALSE(band.contains(test::to_fixed(12.0)));
+  EXPECT_TRUE(band_around(0.0, 0.6, g).empty());
+}
+
+TEST(DisparityFilter, KeepsTheBandInsideTheWindowOnly) {
+  const stereo::RectifiedGeometry g = test::make_geometry();
+  cv::Mat d = test::constant_disparity(g.image_size, 3.0);
+  d(cv::Rect(100, 50, 40, 100)).setTo(test::to_fixed(8.0));
+  d(cv::Rect(250, 50, 40, 100)).setTo(test::to_fixed(8.0));  // same depth but outside the window
+  DisparityFilter filter(5);
+  const cv::Mat& region = filter.filter(d, cv::Rect(80, 30, 100, 150), band_around(8.0, 0.6, g), nullptr, 0.04);
+  EXPECT_EQ(cv::countNonZero(region), 40 * 100);
+  EXPECT_EQ(cv::countNonZero(region(cv::Rect(100, 50, 40, 100))), 40 * 100);
+  EXPECT_TRUE(cv::Rect(0, 0, 320, 240).contains(filter.region_rect().tl()));
+}
+
+TEST(DisparityFilter, ClosesSmallHolesAndOpensAwaySpeckle) {
+  const stereo::RectifiedGeometry g = test::make_geometry();
+  cv::Mat d = test::constant_disparity(g.image_size, 3.0);
+  d(cv::Rect(100, 50, 40, 100)).setTo(test::to_fixed(8.0));
+  d(cv::Rect(118, 90, 2, 2)).setTo(0);        // a disparity hole inside the person
+  d.at<short>(20, 60) = test::to_fixed(8.0);  // a single speckle at the person's depth
+  DisparityFilter filter(5);
+  const cv::Mat& region = filter.filter(d, cv::Rect(0, 0, 320, 240), band_around(8.0, 0.6, g), nullptr, 0.04);
+  EXPECT_EQ(cv::countNonZero(region(cv::Rect(100, 50, 40, 100))), 40 * 100);
+  EXPECT_EQ(region.at<unsigned char>(20, 60), 0);
+}
+
+}  // namespace
+}  // namespace smc::segment

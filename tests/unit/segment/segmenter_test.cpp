@@ -1,0 +1,244 @@
+#include "segment/segmenter.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+
+#include "unit/segment/test_geometry.h"
+
+namespace smc::segment {
+namespace {
+
+// A hand-made scene at the product's working size: a textured wall at 3 px disparity, a floor plane below
+// the horizon (a level camera 1.2 m up: d = B (v - cy) / h), and a textured rectangle "person" at 8 px
+// disparity (3.7 m) standing on the floor, its bottom row where the floor is at 8 px too.
+class Scene {
+ public:
+  static constexpr int kWidth = 40, kHeight = 120, kTop = 80;  // the person: rows 80..199
+  static constexpr double kPersonPx = 8.0, kWallPx = 3.0, kCameraHeightM = 1.2;
+
+  Scene()
+      : geometry_(test::make_geometry()),
+        background_(geometry_.image_size, CV_8UC1),
+        texture_(kHeight, kWidth, CV_8UC1) {
+    cv::RNG rng(11);
+    rng.fill(background_, cv::RNG::UNIFORM, 0, 256);
+    rng.fill(texture_, cv::RNG::UNIFORM, 0, 256);
+  }
+
+  const stereo::RectifiedGeometry& geometry() const { return geometry_; }
+  static cv::Rect person_at(int x) { return {x, kTop, kWidth, kHeight}; }
+
+  // Left image with the person at column x, brightness added to every pixel; and the person's extras.
+  cv::Mat left(int x, int brightness = 0, const cv::Rect& arm = cv::Rect()) const {
+    cv::Mat image = background_.clone();
+    texture_.copyTo(image(person_at(x)));
+    if (!arm.empty()) image(arm).setTo(255);
+    if (brightness != 0) image += cv::Scalar(brightness);  // saturating, like a camera's gain step
+    return image;
+  }
+
+  cv::Mat disparity(int x, const cv::Rect& arm = cv::Rect()) const {
+    cv::Mat d = test::constant_disparity(geometry_.image_size, kWallPx);
+    for (int v = 0; v < d.rows; ++v) {
+      const double floor_px = geometry_.baseline_m * (v - geometry_.cy) / kCameraHeightM;
+      if (floor_px > kWallPx) d.row(v).setTo(test::to_fixed(floor_px));
+    }
+    d(person_at(x)).setTo(test::to_fixed(kPersonPx));
+    if (!arm.empty()) d(arm).setTo(test::to_fixed(kPersonPx));
+    return d;
+  }
+
+ private:
+  stereo::RectifiedGeometry geometry_;
+  cv::Mat background_, texture_;
+};
+
+// The rows that lie within floor_margin_m (4 cm) of the floor: 1.2 (8 - d_floor) / 8 < 0.04 below row 197.
+constexpr int kLowestKeptRow = 197;
+
+void expect_person(const SegmentationResult& result, int x, const char* what) {
+  ASSERT_EQ(result.people.size(), 1u) << what;
+  const Silhouette& person = result.people[0];
+  ASSERT_TRUE(person.found) << what;
+  const cv::Rect truth = Scene::person_at(x);
+  // Nothing outside the rectangle: neither the floor in the band nor the wall.
+  cv::Mat outside = person.mask.clone();
+  outside(truth).setTo(0);
+  EXPECT_EQ(cv::countNonZero(outside), 0) << what;
+  EXPECT_EQ(person.bbox.x, truth.x) << what;
+  EXPECT_EQ(person.bbox.width, truth.width) << what;
+  EXPECT_EQ(person.bbox.y, truth.y) << what;
+  EXPECT_EQ(person.bbox.y + person.bbox.height - 1, kLowestKeptRow) << what;
+  EXPECT_EQ(person.area_px, truth.width * (kLowestKeptRow - truth.y + 1)) << what;
+  EXPECT_NEAR(person.com_px.x, truth.x + (truth.width - 1) / 2.0, 0.01) << what;
+  EXPECT_DOUBLE_EQ(person.disparity_px, Scene::kPersonPx) << what;
+  EXPECT_NEAR(person.depth_m, test::kFocalPx * test::kBaselineM / Scene::kPersonPx, 1e-9) << what;
+}
+
+SegmentOptions options_with_memory(int frames) {
+  SegmentOptions options;
+  options.memory_frames = frames;
+  return options;
+}
+
+TEST(Segmenter, FindsTheMovingRectangleAndExcludesTheFloor) {
+  const Scene scene;
+  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
+  for (int frame = 0; frame < 12; ++frame) {
+    const int x = 60 + 4 * frame;
+    const SegmentationResult& result = segmenter.segment(scene.left(x), scene.disparity(x));
+    if (frame < 2) {
+      EXPECT_TRUE(result.people.empty()) << "no motion before the third frame";
+      continue;
+    }
+    EXPECT_TRUE(result.floor_valid);
+    EXPECT_GT(cv::countNonZero(result.motion_mask), 0);
+    expect_person(result, x, "moving");
+  }
+}
+
+TEST(Segmenter, WithoutFloorRemovalTheFloorInTheBandJoinsThePerson) {
+  // The same scene without the floor model shows why it is there: the floor at the feet is at their depth.
+  const Scene scene;
+  SegmentOptions options;
+  options.remove_floor = false;
+  Segmenter segmenter(options, stereo::StereoOptions{}, scene.geometry());
+  const SegmentationResult* result = nullptr;
+  for (int frame = 0; frame < 4; ++frame)
+    result = &segmenter.segment(scene.left(60 + 4 * frame), scene.disparity(60 + 4 * frame));
+  ASSERT_EQ(result->people.size(), 1u);
+  EXPECT_GT(result->people[0].bbox.y + result->people[0].bbox.height - 1, 205);
+  EXPECT_FALSE(result->floor_valid);
+}
+
+TEST(Segmenter, NothingMovingMeansNobody) {
+  const Scene scene;
+  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
+  for (int frame = 0; frame < 5; ++frame) {
+    EXPECT_TRUE(segmenter.segment(scene.left(100), scene.disparity(100)).people.empty());
+  }
+}
+
+TEST(Segmenter, KeepsAStationaryPersonForMemoryFramesThenDropsThem) {
+  const Scene scene;
+  Segmenter segmenter(options_with_memory(5), stereo::StereoOptions{}, scene.geometry());
+  int x = 60;
+  for (int frame = 0; frame < 6; ++frame, x += 4) segmenter.segment(scene.left(x), scene.disparity(x));
+  x -= 4;
+  // Standing still: d_n is empty from the second still frame on, so only the memory seed finds the person.
+  int found = 0;
+  for (int frame = 0; frame < 10; ++frame) {
+    const SegmentationResult& result = segmenter.segment(scene.left(x), scene.disparity(x));
+    if (!result.people.empty()) {
+      ++found;
+      expect_person(result, x, "still");
+    }
+  }
+  EXPECT_GE(found, 5);
+  EXPECT_LE(found, 7);
+  EXPECT_TRUE(segmenter.segment(scene.left(x), scene.disparity(x)).people.empty());
+}
+
+TEST(Segmenter, SegmentsTheWholeBodyWhenOnlyAnArmMoves) {
+  // Report 3.2: the disparity filter segments the whole person even when only part of it moves.
+  const Scene scene;
+  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
+  int x = 60;
+  for (int frame = 0; frame < 5; ++frame, x += 4) segmenter.segment(scene.left(x), scene.disparity(x));
+  x -= 4;
+  for (int frame = 0; frame < 8; ++frame) {
+    const cv::Rect arm(x + Scene::kWidth, 120 + (frame % 2) * 12, 8, 10);  // waving beside the body
+    const SegmentationResult& result = segmenter.segment(scene.left(x, 0, arm), scene.disparity(x, arm));
+    ASSERT_EQ(result.people.size(), 1u) << frame;
+    const cv::Rect box = result.people[0].bbox;
+    EXPECT_EQ(box.x, x) << frame;
+    EXPECT_EQ(box.y, Scene::kTop) << frame;
+    EXPECT_EQ(box.y + box.height - 1, kLowestKeptRow) << frame;
+    EXPECT_GE(box.x + box.width, x + Scene::kWidth) << frame;
+  }
+}
+
+TEST(Segmenter, RecoversWithinAFewFramesAfterABrightnessStep) {
+  const Scene scene;
+  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
+  int x = 60;
+  for (int frame = 0; frame < 5; ++frame, x += 4) segmenter.segment(scene.left(x), scene.disparity(x));
+  // A gain ramp over two frames (+30, +60): at its second frame both differences cover the whole image,
+  // a "motion" of nearly every pixel, which is rejected in favour of the remembered person.
+  int missed = 0;
+  for (int frame = 0; frame < 8; ++frame, x += 4) {
+    const int brightness = frame == 0 ? 30 : 60;
+    const SegmentationResult& result = segmenter.segment(scene.left(x, brightness), scene.disparity(x));
+    if (result.people.empty()) {
+      ++missed;
+      continue;
+    }
+    if (frame >= 3) expect_person(result, x, "after the step");
+  }
+  EXPECT_LE(missed, 2);
+}
+
+TEST(Segmenter, RecoversAfterASingleBrightnessStep) {
+  const Scene scene;
+  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
+  int x = 60;
+  for (int frame = 0; frame < 5; ++frame, x += 4) segmenter.segment(scene.left(x), scene.disparity(x));
+  for (int frame = 0; frame < 6; ++frame, x += 4) {
+    const SegmentationResult& result = segmenter.segment(scene.left(x, 50), scene.disparity(x));
+    if (frame >= 2) expect_person(result, x, "after a step");
+  }
+}
+
+TEST(Segmenter, ResultMasksAreFreshBuffersEachFrame) {
+  const Scene scene;
+  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
+  cv::Mat kept_mask, kept_motion;
+  for (int frame = 0; frame < 6; ++frame) {
+    const int x = 60 + 4 * frame;
+    const SegmentationResult& result = segmenter.segment(scene.left(x), scene.disparity(x));
+    if (frame == 3) {
+      kept_mask = result.people.at(0).mask;
+      kept_motion = result.motion_mask;
+    }
+  }
+  // A consumer that kept frame 3's masks still sees frame 3.
+  EXPECT_EQ(cv::boundingRect(kept_mask).x, 60 + 12);
+  EXPECT_LT(cv::boundingRect(kept_motion).x, 60 + 16);
+}
+
+TEST(Segmenter, IsFastAt320x240) {
+  // The whole pipeline must run at 200 frames/s on one core; segmentation gets a fraction of 5 ms. The bound
+  // is loose for a shared machine; the measured time is printed.
+  const Scene scene;
+  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
+  std::vector<cv::Mat> lefts, disparities;
+  for (int frame = 0; frame < 20; ++frame) {
+    lefts.push_back(scene.left(60 + 4 * frame));
+    disparities.push_back(scene.disparity(60 + 4 * frame));
+  }
+  constexpr int kRuns = 200;
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < kRuns; ++i) {
+    const std::size_t f = static_cast<std::size_t>(i % 20);
+    segmenter.segment(lefts[f], disparities[f]);
+  }
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / kRuns;
+  std::printf("segmentation: %.3f ms per 320x240 frame\n", ms);
+  EXPECT_LT(ms, 2.0);
+}
+
+TEST(SegmentOptions, ValidateNamesTheField) {
+  SegmentOptions options;
+  EXPECT_TRUE(options.validate().empty());
+  options.max_motion_fraction = 1.5;
+  options.close_kernel_px = 4;
+  const std::vector<std::string> errors = options.validate();
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_NE(errors[0].find("segment.max_motion_fraction"), std::string::npos);
+  EXPECT_NE(errors[1].find("segment.close_kernel_px"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace smc::segment
