@@ -47,9 +47,15 @@ TEST_P(Table41, MeanPixelErrorsAtOrBelowTheReportAndLevel5Detected) {
     ASSERT_TRUE(joint["mean_px"].is_number()) << bound.joint;
     EXPECT_LE(joint["mean_px"].get<double>(), bound.report_mean_px) << bound.joint;
   }
+  // A joint hidden in every frame (the far hip of a side view) has no detection rate (null).
+  int rated = 0;
   for (const char* name : kLevel5Joints) {
-    EXPECT_GE(report["joints"][name]["detected"].get<double>(), 0.90) << name;
+    const json& detected = report["joints"][name]["detected"];
+    if (detected.is_null()) continue;
+    ++rated;
+    EXPECT_GE(detected.get<double>(), 0.90) << name;
   }
+  EXPECT_GE(rated, 6);
 }
 
 INSTANTIATE_TEST_SUITE_P(WalkingParallelToTheCamera, Table41,

@@ -137,7 +137,7 @@ TEST_F(ShortWalk, EvaluateJsonHasTheReportTableFields) {
   for (const char* joint : {"head", "neck", "waist", "hip_any", "foot_any"}) {
     const json& j = report["joints"][joint];
     ASSERT_TRUE(j.contains("mean_px")) << joint;
-    for (const char* field : {"mean_px", "min_px", "max_px", "std_px", "mean_mm", "detected"}) {
+    for (const char* field : {"mean_px", "min_px", "max_px", "std_px", "mean_mm"}) {
       EXPECT_TRUE(j[field].is_number()) << joint << "." << field;
     }
     EXPECT_LT(j["mean_px"].get<double>(), 15.0) << joint;

@@ -95,8 +95,9 @@ void score_swap(EvaluationReport& report, const core::Skeleton& skeleton, const 
 }
 
 nlohmann::json accuracy_json(const JointAccuracy& a) {
+  // A joint never visible (the far hip in a side view) has no detection rate: null, not 0.
   nlohmann::json j = {{"visible", a.visible},
-                      {"detected", a.detection_rate()},
+                      {"detected", a.visible > 0 ? nlohmann::json(a.detection_rate()) : nlohmann::json(nullptr)},
                       {"frames_over_20px", a.over_20px}};
   if (a.pixel_error.count() > 0) {
     j["mean_px"] = a.pixel_error.mean();
@@ -199,9 +200,14 @@ std::string EvaluationReport::to_table() const {
   out << line;
   const auto row = [&](const std::string& label, const JointAccuracy& a) {
     if (a.visible == 0 && a.pixel_error.count() == 0) return;
-    std::snprintf(line, sizeof line, "%-16s %9.2f %9.2f %9.2f %9.2f %9.0f %8.1f%%\n", label.c_str(), a.pixel_error.mean(),
-                  a.pixel_error.min(), a.pixel_error.max(), a.pixel_error.stddev(), a.position_error.mean(),
-                  100.0 * a.detection_rate());
+    std::snprintf(line, sizeof line, "%-16s %9.2f %9.2f %9.2f %9.2f %9.0f", label.c_str(), a.pixel_error.mean(),
+                  a.pixel_error.min(), a.pixel_error.max(), a.pixel_error.stddev(), a.position_error.mean());
+    out << line;
+    if (a.visible > 0) {
+      std::snprintf(line, sizeof line, " %8.1f%%\n", 100.0 * a.detection_rate());
+    } else {
+      std::snprintf(line, sizeof line, " %9s\n", "hidden");
+    }
     out << line;
   };
   for (const char* name : {"head", "neck", "waist"}) row(name, joints.at(name));

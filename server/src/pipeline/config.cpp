@@ -29,10 +29,12 @@ template <typename Visitor>
 void visit_fields(segment::SegmentOptions& o, Visitor&& field) {
   field("difference_threshold", o.difference_threshold);
   field("min_motion_fraction", o.min_motion_fraction);
+  field("max_motion_fraction", o.max_motion_fraction);
   field("depth_band_m", o.depth_band_m);
   field("search_margin", o.search_margin);
   field("remove_floor", o.remove_floor);
   field("floor_margin_m", o.floor_margin_m);
+  field("floor_refresh_frames", o.floor_refresh_frames);
   field("close_kernel_px", o.close_kernel_px);
   field("min_person_fraction", o.min_person_fraction);
   field("memory_frames", o.memory_frames);
@@ -57,6 +59,7 @@ void visit_fields(pose::DirectionOptions& o, Visitor&& field) {
 template <typename Visitor>
 void visit_fields(metrics::MetricsOptions& o, Visitor&& field) {
   field("speed_window_frames", o.speed_window_frames);
+  field("max_gap_s", o.max_gap_s);
 }
 
 template <typename Visitor>
