@@ -18,9 +18,9 @@ struct Bound {
 };
 
 // Table 4.1 of the report; hip_1/hip_2 and foot_1/foot_2 ignore left/right as its starred rows do.
-constexpr Bound kTable41[] = {{"head", 5.81},   {"neck", 5.40},   {"waist", 5.52},      {"hip_1", 7.47},
-                              {"hip_2", 7.22},  {"foot_1", 13.94}, {"foot_2", 14.40},   {"foot_left", 32.74},
-                              {"foot_right", 33.90}};
+constexpr Bound kTable41[] = {{"head", 5.81},    {"neck", 5.40},       {"waist", 5.52},
+                              {"hip_1", 7.47},   {"hip_2", 7.22},      {"foot_1", 13.94},
+                              {"foot_2", 14.40}, {"foot_left", 32.74}, {"foot_right", 33.90}};
 constexpr const char* kLevel5Joints[] = {"head", "neck", "waist", "hip_left", "hip_right", "foot_left", "foot_right"};
 
 struct Case {
@@ -61,8 +61,9 @@ TEST_P(Table41, MeanPixelErrorsAtOrBelowTheReportAndLevel5Detected) {
 INSTANTIATE_TEST_SUITE_P(WalkingParallelToTheCamera, Table41,
                          ::testing::Values(Case{"walk-left-right", 2}, Case{"walk-left-right", 9},
                                            Case{"walk-right-left", 4}, Case{"walk-right-left", 13}),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           std::string name = std::string(info.param.scenario) + "_seed" + std::to_string(info.param.seed);
+                         [](const ::testing::TestParamInfo<Case>& case_info) {
+                           std::string name =
+                               std::string(case_info.param.scenario) + "_seed" + std::to_string(case_info.param.seed);
                            std::replace(name.begin(), name.end(), '-', '_');
                            return name;
                          });

@@ -10,14 +10,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "capture/groundtruth.h"
 #include "capture/recording_format.h"
 #include "e2e/run_command.h"
 
 namespace smc::e2e {
 namespace {
 
-using ::testing::HasSubstr;
 using nlohmann::json;
+using ::testing::HasSubstr;
 
 std::string read_file(const std::filesystem::path& path) {
   std::ifstream in(path);
@@ -36,7 +37,8 @@ std::vector<std::string> lines_of(const std::string& text) {
 TEST(CommandLine, HelpExitsZeroAndListsTheVerbs) {
   const CommandResult result = run_stereomocap({"--help"});
   EXPECT_EQ(result.exit_code, 0);
-  for (const char* verb : {"process", "evaluate", "synth", "disparity", "bench"}) EXPECT_THAT(result.out, HasSubstr(verb));
+  for (const char* verb : {"process", "evaluate", "synth", "disparity", "bench"})
+    EXPECT_THAT(result.out, HasSubstr(verb));
 }
 
 TEST(CommandLine, UnknownFlagExitsTwoNamingIt) {
@@ -96,8 +98,8 @@ class ShortWalk : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     folder_ = new TempFolder("short_walk");
-    const CommandResult synth = run_stereomocap({"synth", "--scenario", "walk-left-right", "--seed", "5", "--frames",
-                                                 "60", "--out", recording().string()});
+    const CommandResult synth = run_stereomocap(
+        {"synth", "--scenario", "walk-left-right", "--seed", "5", "--frames", "60", "--out", recording().string()});
     ASSERT_EQ(synth.exit_code, 0) << synth.err;
   }
   static void TearDownTestSuite() {
@@ -155,7 +157,8 @@ TEST_F(ShortWalk, EvaluateTableFollowsTable4_1) {
 
 TEST_F(ShortWalk, ForcedModelLevelIsRespected) {
   const std::filesystem::path csv = folder_->path() / "level2.csv";
-  const CommandResult result = run_stereomocap({"process", recording().string(), "--model", "2", "--csv", csv.string()});
+  const CommandResult result =
+      run_stereomocap({"process", recording().string(), "--model", "2", "--csv", csv.string()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const std::vector<std::string> lines = lines_of(read_file(csv));
   ASSERT_GT(lines.size(), 1u);
@@ -180,8 +183,8 @@ TEST_F(ShortWalk, DisparityOfOneRectifiedPairHasDenseValidPixels) {
   ASSERT_TRUE(cv::imwrite(right.string(), frame(cv::Rect(w, 0, w, frame.rows))));
   const std::filesystem::path out = folder_->path() / "disparity.png", view = folder_->path() / "view.png";
   const CommandResult result =
-      run_stereomocap({"disparity", left.string(), right.string(), "--calib", (recording() / "calibration.yml").string(),
-                       "--out", out.string(), "--view", view.string()});
+      run_stereomocap({"disparity", left.string(), right.string(), "--calib",
+                       (recording() / "calibration.yml").string(), "--out", out.string(), "--view", view.string()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const cv::Mat disparity = cv::imread(out.string(), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(disparity.type(), CV_16UC1);
@@ -213,7 +216,13 @@ TEST(BundledRecording, IsValidAndProcesses) {
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const json report = json::parse(result.out);
   EXPECT_EQ(report["frames"].get<std::int64_t>(), info.frames);
-  EXPECT_GT(report["frames_with_person"].get<double>(), 0.9 * static_cast<double>(info.frames));
+  // The tour walks out of view while turning: count the frames where the ground truth sees the waist.
+  const std::vector<capture::GroundTruthRow> truth =
+      capture::load_groundtruth(std::filesystem::path(SMC_BUNDLED_RECORDING) / "groundtruth.csv");
+  const auto in_view = std::count_if(truth.begin(), truth.end(), [](const capture::GroundTruthRow& row) {
+    return row[core::Keypoint::kWaist].visible;
+  });
+  EXPECT_GT(report["frames_with_person"].get<double>(), 0.9 * static_cast<double>(in_view));
 }
 
 }  // namespace

@@ -50,11 +50,11 @@ int run_bench(const BenchArgs& args) {
   const capture::RecordingInfo info = capture::load_recording_info(args.recording);
   StageSamples samples;
   pipeline::OfflineOptions single{1, args.frames};
-  const pipeline::OfflineStats single_stats = pipeline::process_recording(
-      args.recording, config, single,
-      [&](const core::FrameResult&, const pipeline::FramePipeline& p, double decode_ms) {
-        samples.add(p.last_times(), decode_ms);
-      });
+  const pipeline::OfflineStats single_stats =
+      pipeline::process_recording(args.recording, config, single,
+                                  [&](const core::FrameResult&, const pipeline::FramePipeline& p, double decode_ms) {
+                                    samples.add(p.last_times(), decode_ms);
+                                  });
   pipeline::OfflineOptions all{0, args.frames};
   const pipeline::OfflineStats all_stats =
       pipeline::process_recording(args.recording, config, all, [](const auto&, const auto&, double) {});

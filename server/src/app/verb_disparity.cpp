@@ -68,7 +68,8 @@ int run_disparity(const DisparityArgs& args) {
   disparity16.convertTo(out16, CV_16U);  // negative (no disparity) saturates to 0
   write_image(args.out, out16);
   if (args.view) write_image(*args.view, coloured_view(disparity16, options.num_disparities));
-  const double valid = static_cast<double>(cv::countNonZero(disparity16 > 0)) / static_cast<double>(disparity16.total());
+  const double valid =
+      static_cast<double>(cv::countNonZero(disparity16 > 0)) / static_cast<double>(disparity16.total());
   std::cout << "disparity " << disparity16.cols << "x" << disparity16.rows << " written to " << args.out.string()
             << " (16-bit, disparity x 16); " << 100.0 * valid << " % of pixels have a disparity\n";
   return 0;
@@ -88,7 +89,8 @@ Verb add_disparity_verb(CLI::App& app) {
   command->add_option("--matcher", args->matcher, "bm (SAD block matching) or sgbm")
       ->capture_default_str()
       ->check(CLI::IsMember({"bm", "sgbm"}));
-  command->add_option("--num-disparities", args->num_disparities, "Disparity range, a multiple of 16")->capture_default_str();
+  command->add_option("--num-disparities", args->num_disparities, "Disparity range, a multiple of 16")
+      ->capture_default_str();
   return {command, [args] { return run_disparity(*args); }};
 }
 

@@ -34,8 +34,8 @@ int run_process(const ProcessArgs& args) {
   std::ostream& out = (args.json && *args.json == "-") || (args.csv && *args.csv == "-") ? std::cerr : std::cout;
   out << "processed " << summary.frames() << " frames of " << args.recording.string() << " at " << stats.fps()
       << " frames/s\n"
-      << "  person found in " << summary.frames_with_person() << " frames; model levels 0..5: "
-      << report["levels"].dump() << "\n"
+      << "  person found in " << summary.frames_with_person()
+      << " frames; model levels 0..5: " << report["levels"].dump() << "\n"
       << "  duration " << summary.duration_s() << " s, distance " << summary.distance_m() << " m, mean speed "
       << summary.mean_speed_mps() << " m/s, max speed " << summary.max_speed_mps() << " m/s\n"
       << "  depth look-ups without a disparity of their own: " << 100.0 * summary.depth_fallback_rate() << " %\n";

@@ -50,12 +50,14 @@ Verb add_synth_verb(CLI::App& app) {
   CLI::App* command = app.add_subcommand("synth", "Render a synthetic stereo recording with ground truth");
   command->add_flag("--list", args->list, "List the scenarios");
   command->add_option("--scenario", args->options.scenario, "Scenario name (see --list)")->capture_default_str();
-  command->add_option("--seed", args->options.seed, "Seed: clothing, body, background and noise")->capture_default_str();
+  command->add_option("--seed", args->options.seed, "Seed: clothing, body, background and noise")
+      ->capture_default_str();
   command->add_option("--frames", args->options.frames, "Number of frames (0: the scenario's natural length)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   command->add_option("--size", args->size, "Image size of one eye, WxH")->capture_default_str();
-  command->add_option("--distance", args->options.distance_m, "Distance of the person from the camera, m")->capture_default_str();
+  command->add_option("--distance", args->options.distance_m, "Distance of the person from the camera, m")
+      ->capture_default_str();
   command->add_option("--speed", args->options.speed_mps, "Walking speed, m/s")->capture_default_str();
   command->add_option("--out", args->out, "Recording folder to write");
   return {command, [args] { return run_synth(*args); }};

@@ -128,8 +128,8 @@ void write_person(RowWriter& row, const FrameResult& frame, const PersonResult& 
   write_boxes(row, m.box_upper);
   write_boxes(row, m.box_lower);
   const bool b = m.box_3d.valid;
-  for (double value : {m.box_3d.min_m.x, m.box_3d.min_m.y, m.box_3d.min_m.z, m.box_3d.max_m.x, m.box_3d.max_m.y,
-                       m.box_3d.max_m.z}) {
+  for (double value :
+       {m.box_3d.min_m.x, m.box_3d.min_m.y, m.box_3d.min_m.z, m.box_3d.max_m.x, m.box_3d.max_m.y, m.box_3d.max_m.z}) {
     row.number(value, 4, b);
   }
   for (int i = kJointCount; i < kKeypointCount; ++i) {

@@ -32,7 +32,8 @@ double pixel_distance(const core::KeypointEstimate& estimate, const capture::Gro
   return cv::norm(estimate.pixel - truth.pixel);
 }
 
-void add_match(JointAccuracy& accuracy, const core::KeypointEstimate& estimate, const capture::GroundTruthJoint& truth) {
+void add_match(JointAccuracy& accuracy, const core::KeypointEstimate& estimate,
+               const capture::GroundTruthJoint& truth) {
   const double error_px = pixel_distance(estimate, truth);
   accuracy.pixel_error.add(error_px);
   if (error_px > kOutlierPx) ++accuracy.over_20px;
@@ -45,8 +46,8 @@ bool inside(const cv::Point2d& pixel, cv::Size size) {
   return pixel.x >= 0 && pixel.y >= 0 && pixel.x < size.width && pixel.y < size.height;
 }
 
-void score_joint(JointAccuracy& accuracy, const core::KeypointEstimate* estimate, const capture::GroundTruthJoint& truth,
-                 cv::Size image_size) {
+void score_joint(JointAccuracy& accuracy, const core::KeypointEstimate* estimate,
+                 const capture::GroundTruthJoint& truth, cv::Size image_size) {
   const bool emitted = estimate != nullptr && estimate->found;
   if (truth.visible) {
     ++accuracy.visible;
@@ -61,8 +62,10 @@ void score_pair_ignoring_sides(EvaluationReport& report, const Pair& pair, const
                                const capture::GroundTruthRow& row, cv::Size image_size) {
   const capture::GroundTruthJoint& true_left = truth_of(row, pair.left);
   const capture::GroundTruthJoint& true_right = truth_of(row, pair.right);
-  const core::KeypointEstimate* a = skeleton != nullptr && (*skeleton)[pair.left].found ? &(*skeleton)[pair.left] : nullptr;
-  const core::KeypointEstimate* b = skeleton != nullptr && (*skeleton)[pair.right].found ? &(*skeleton)[pair.right] : nullptr;
+  const core::KeypointEstimate* a =
+      skeleton != nullptr && (*skeleton)[pair.left].found ? &(*skeleton)[pair.left] : nullptr;
+  const core::KeypointEstimate* b =
+      skeleton != nullptr && (*skeleton)[pair.right].found ? &(*skeleton)[pair.right] : nullptr;
   const core::KeypointEstimate* for_left = a;
   const core::KeypointEstimate* for_right = b;
   if (a != nullptr && b != nullptr) {
@@ -138,7 +141,8 @@ EvaluationReport score(const std::vector<core::FrameResult>& results, const std:
   for (const capture::GroundTruthRow& row : truth) {
     if (row.person == 0) truth_by_frame[row.frame] = &row;
   }
-  for (int i = 0; i < core::kJointCount; ++i) report.joints[std::string(core::kKeypointNames[static_cast<std::size_t>(i)])];
+  for (int i = 0; i < core::kJointCount; ++i)
+    report.joints[std::string(core::kKeypointNames[static_cast<std::size_t>(i)])];
   for (const core::FrameResult& result : results) {
     const auto found = truth_by_frame.find(result.index);
     if (found == truth_by_frame.end()) continue;
@@ -160,8 +164,8 @@ EvaluationReport score(const std::vector<core::FrameResult>& results, const std:
       const capture::GroundTruthRow& then = *earlier->second;
       const double dt = row.time_s - then.time_s;
       if (dt > 0) {
-        const double true_speed = cv::norm(truth_of(row, Keypoint::kWaist).position_m -
-                                           truth_of(then, Keypoint::kWaist).position_m) / dt;
+        const double true_speed =
+            cv::norm(truth_of(row, Keypoint::kWaist).position_m - truth_of(then, Keypoint::kWaist).position_m) / dt;
         report.speed_error_mps.add(std::abs(person->metrics.speed_mps - true_speed));
       }
     }
@@ -173,10 +177,9 @@ EvaluationReport evaluate_recording(const std::filesystem::path& recording, cons
   const std::vector<capture::GroundTruthRow> truth =
       capture::load_groundtruth(capture::RecordingPaths{recording}.groundtruth());
   std::vector<core::FrameResult> results;
-  pipeline::process_recording(recording, config, {},
-                              [&](const core::FrameResult& frame, const pipeline::FramePipeline&, double) {
-                                results.push_back(frame);
-                              });
+  pipeline::process_recording(
+      recording, config, {},
+      [&](const core::FrameResult& frame, const pipeline::FramePipeline&, double) { results.push_back(frame); });
   const cv::Size image_size = capture::load_recording_info(recording).eye_size;
   return score(results, truth, image_size, config.metrics.speed_window_frames);
 }
@@ -223,10 +226,11 @@ std::string EvaluationReport::to_table() const {
     if (joints.at(name).detected > 0) row(name, joints.at(name));
   }
   out << "(pixel errors in the rectified left image; * ignoring whether left and right are told apart)\n";
-  std::snprintf(line, sizeof line, "frames %lld, with a person %lld; left/right swapped in %.1f %% of %lld frames; "
+  std::snprintf(line, sizeof line,
+                "frames %lld, with a person %lld; left/right swapped in %.1f %% of %lld frames; "
                 "speed error %.3f m/s\n",
-                static_cast<long long>(frames), static_cast<long long>(frames_with_person), 100.0 * left_right_swap_rate(),
-                static_cast<long long>(left_right_frames), speed_error_mps.mean());
+                static_cast<long long>(frames), static_cast<long long>(frames_with_person),
+                100.0 * left_right_swap_rate(), static_cast<long long>(left_right_frames), speed_error_mps.mean());
   out << line;
   return out.str();
 }

@@ -38,22 +38,22 @@ class ErrorStats {
 // annotators marked every significant point, a hip behind the body included); the detection rate counts the
 // frames where the joint is visible.
 struct JointAccuracy {
-  ErrorStats pixel_error;       // px, over frames where the joint is inside the image and was emitted
-  ErrorStats position_error;    // mm, same frames when the emitted joint has depth
-  std::int64_t visible = 0;     // frames where the ground truth marks it visible
-  std::int64_t detected = 0;    // of those, frames where the pipeline emitted it
-  std::int64_t over_20px = 0;   // emitted with an error above 20 px
+  ErrorStats pixel_error;      // px, over frames where the joint is inside the image and was emitted
+  ErrorStats position_error;   // mm, same frames when the emitted joint has depth
+  std::int64_t visible = 0;    // frames where the ground truth marks it visible
+  std::int64_t detected = 0;   // of those, frames where the pipeline emitted it
+  std::int64_t over_20px = 0;  // emitted with an error above 20 px
   double detection_rate() const { return visible > 0 ? static_cast<double>(detected) / visible : 0.0; }
 };
 
 struct EvaluationReport {
   std::int64_t frames = 0;
   std::int64_t frames_with_person = 0;
-  std::map<std::string, JointAccuracy> joints;  // joint names, plus hip_1, hip_2, foot_1, foot_2 (left/right ignored)
+  std::map<std::string, JointAccuracy> joints;    // joint names, plus hip_1, hip_2, foot_1, foot_2 (left/right ignored)
   std::map<std::string, JointAccuracy> any_side;  // hip_any, foot_any: both sides pooled, left/right ignored
-  std::int64_t left_right_frames = 0;   // frames where both feet were emitted
-  std::int64_t left_right_swaps = 0;    // of those, frames where the swapped labels fit the truth better
-  ErrorStats speed_error_mps;           // |speed - ground-truth speed|
+  std::int64_t left_right_frames = 0;             // frames where both feet were emitted
+  std::int64_t left_right_swaps = 0;              // of those, frames where the swapped labels fit the truth better
+  ErrorStats speed_error_mps;                     // |speed - ground-truth speed|
 
   double left_right_swap_rate() const {
     return left_right_frames > 0 ? static_cast<double>(left_right_swaps) / left_right_frames : 0.0;

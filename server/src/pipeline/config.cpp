@@ -48,6 +48,9 @@ void visit_fields(pose::PoseOptions& o, Visitor&& field) {
   field("min_elongation", o.min_elongation);
   field("min_leg_ratio", o.min_leg_ratio);
   field("hip_inward_ratio", o.hip_inward_ratio);
+  field("hip_inward_ratio_lateral", o.hip_inward_ratio_lateral);
+  field("waist_offset_ratio", o.waist_offset_ratio);
+  field("joint_depth_offset_m", o.joint_depth_offset_m);
 }
 
 template <typename Visitor>
@@ -114,7 +117,8 @@ void patch_section(const std::string& name, const json& patch, auto& options) {
 
 std::vector<std::string> Config::validate() const {
   std::vector<std::string> errors;
-  for (auto&& part : {stereo.validate(), segment.validate(), pose.validate(), direction.validate(), metrics.validate()}) {
+  for (auto&& part :
+       {stereo.validate(), segment.validate(), pose.validate(), direction.validate(), metrics.validate()}) {
     errors.insert(errors.end(), part.begin(), part.end());
   }
   return errors;

@@ -101,9 +101,9 @@ core::PersonResult FramePipeline::process_person(const segment::Silhouette& silh
   // Left/right assignment uses the direction known so far; this frame's centre of mass then updates it.
   person.skeleton = pose_.estimate(silhouette, depth, direction_.current());
   const core::KeypointEstimate& waist = person.skeleton[core::Keypoint::kWaist];
-  person.direction =
-      waist.found && waist.depth != core::DepthSource::kNone ? direction_.update(waist.position_m, time_s)
-                                                             : direction_.current();
+  person.direction = waist.found && waist.depth != core::DepthSource::kNone
+                         ? direction_.update(waist.position_m, time_s)
+                         : direction_.current();
   times_.pose_ms += elapsed_ms(start);
 
   start = Clock::now();

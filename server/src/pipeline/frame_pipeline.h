@@ -33,8 +33,8 @@ struct StageTimes {
 
 // The intermediate images of the last frame, for previews and debugging. Valid until the next process().
 struct FrameArtifacts {
-  cv::Mat left_grey, right_grey;        // rectified
-  cv::Mat disparity16;                  // CV_16S fixed point
+  cv::Mat left_grey, right_grey;  // rectified
+  cv::Mat disparity16;            // CV_16S fixed point
   const segment::SegmentationResult* segmentation = nullptr;
 };
 

@@ -47,9 +47,10 @@ bool within_limit(std::int64_t frames, const OfflineOptions& options) {
 
 OfflineStats process_recording(const std::filesystem::path& recording, const Config& config,
                                const OfflineOptions& options, const FrameSink& sink) {
+  // The source first: it checks the folder and recording.json, the errors a user meets first.
+  capture::RecordingSource source(recording, {capture::DecodeMode::kGray, false});
   const stereo::StereoCalibration calibration =
       stereo::load_calibration(capture::RecordingPaths{recording}.calibration());
-  capture::RecordingSource source(recording, {capture::DecodeMode::kGray, false});
   if (source.recording().eye_size != calibration.image_size) {
     throw core::InputError(capture::RecordingPaths{recording}.calibration().string() + ": image_size " +
                            std::to_string(calibration.image_size.width) + "x" +

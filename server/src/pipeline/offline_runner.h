@@ -13,7 +13,7 @@
 namespace smc::pipeline {
 
 struct OfflineOptions {
-  int threads = 0;            // 0: all cores; 1: single-threaded
+  int threads = 0;              // 0: all cores; 1: single-threaded
   std::int64_t max_frames = 0;  // 0: the whole recording
 };
 

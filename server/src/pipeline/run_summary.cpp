@@ -47,7 +47,8 @@ double RunSummary::depth_fallback_rate() const {
 
 nlohmann::json RunSummary::to_json() const {
   nlohmann::json levels = nlohmann::json::object();
-  for (std::size_t level = 0; level < level_counts_.size(); ++level) levels[std::to_string(level)] = level_counts_[level];
+  for (std::size_t level = 0; level < level_counts_.size(); ++level)
+    levels[std::to_string(level)] = level_counts_[level];
   return {{"frames", frames_},
           {"frames_with_person", frames_with_person_},
           {"duration_s", duration_s()},

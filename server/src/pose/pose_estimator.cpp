@@ -1,5 +1,6 @@
 #include "pose/pose_estimator.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <initializer_list>
@@ -85,7 +86,14 @@ std::optional<Pair> find_feet(const Body& body, const PoseOptions& options) {
   return feet;
 }
 
-std::optional<Pair> find_hips(const Body& body, const PoseOptions& options) {
+// Seen from the side (walking parallel to the camera) both hip joints lie near the middle of the body's
+// width; seen from the front they lie about a quarter of the width in from each edge.
+double hip_inward_ratio(const PoseOptions& options, core::Direction direction) {
+  const bool lateral = direction == core::Direction::kLeftToRight || direction == core::Direction::kRightToLeft;
+  return lateral ? options.hip_inward_ratio_lateral : options.hip_inward_ratio;
+}
+
+std::optional<Pair> find_hips(const Body& body, const PoseOptions& options, core::Direction movement) {
   if (!near_inside(body.mask, body.com)) return std::nullopt;
   // Orthogonal to the principal axis (report 3.4): the lower body's, where the hips are and the arms are not,
   // else the whole body's, else the vertical.
@@ -98,7 +106,7 @@ std::optional<Pair> find_hips(const Body& body, const PoseOptions& options) {
     const std::optional<cv::Point2d> edge = march_to_edge(body.mask, body.com, direction, kHipGapPx);
     if (!edge || cv::norm(*edge - body.com) < kMinHalfWidthPx) return std::nullopt;
     // Report: "a pre-specified value added ... to ensure the hip position is inside the silhouette".
-    hips[static_cast<std::size_t>(side)] = *edge + (body.com - *edge) * options.hip_inward_ratio;
+    hips[static_cast<std::size_t>(side)] = *edge + (body.com - *edge) * hip_inward_ratio(options, movement);
   }
   if (hips[0].x > hips[1].x) std::swap(hips[0], hips[1]);
   return hips;
@@ -113,13 +121,24 @@ Pair left_right(const Pair& candidates, const stereo::DepthLookup& depth, core::
   return {candidates[left], candidates[1 - left]};
 }
 
+// Moves a point of the camera frame away from the camera along its ray.
+cv::Point3d pushed_back(const cv::Point3d& p, double offset_m) {
+  const double range_m = cv::norm(p);
+  return range_m > 0 ? p * ((range_m + offset_m) / range_m) : p;
+}
+
 void emit(core::Skeleton& skeleton, Keypoint k, const cv::Point2d& pixel, const segment::Silhouette& person,
-          stereo::DepthLookup& depth) {
+          stereo::DepthLookup& depth, double joint_depth_offset_m) {
   core::KeypointEstimate& e = skeleton[k];
   e.found = true;
   e.pixel = pixel;
   core::DepthSource source = core::DepthSource::kNone;
-  if (const std::optional<cv::Point3d> point = depth.point_at(pixel, &source)) {
+  if (k == Keypoint::kWaist && person.disparity_px > 0) {
+    // The centre of mass of the region, at the region's depth: not a pixel's, which may be a swinging hand.
+    e.position_m = depth.geometry().reproject(pixel, person.disparity_px);
+    e.depth = core::DepthSource::kBodyDepth;
+    e.confidence = kConfidenceDirect;
+  } else if (const std::optional<cv::Point3d> point = depth.point_at(pixel, &source)) {
     e.position_m = *point;
     e.depth = source;
     e.confidence = source == core::DepthSource::kDirect ? kConfidenceDirect : kConfidenceRoi;
@@ -132,7 +151,9 @@ void emit(core::Skeleton& skeleton, Keypoint k, const cv::Point2d& pixel, const 
   } else {
     e.depth = core::DepthSource::kNone;
     e.confidence = kConfidenceNoDepth;
+    return;
   }
+  e.position_m = pushed_back(e.position_m, joint_depth_offset_m);
 }
 
 }  // namespace
@@ -174,6 +195,15 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
       if (top.y > bottom.y) std::swap(top, bottom);
       set(Keypoint::kAxisTop, top);
       set(Keypoint::kAxisBottom, bottom);
+      // The waist (and the hip scan line through it) from the centre of mass raised toward the head end: along
+      // the legs' axis when plausible (a raised arm tilts the whole-body axis and would move it sideways).
+      // Only in side views: there the spread legs put the centroid below the hips; seen from the front the
+      // centroid is at hip height already.
+      const core::PrincipalAxis lower = principal_axis(body.regions.lower);
+      const bool lateral = direction == core::Direction::kLeftToRight || direction == core::Direction::kRightToLeft;
+      const double offset_ratio = lateral ? options_.waist_offset_ratio : 0.0;
+      body.com += body_up({&lower, &body.axis}, options_.min_elongation) * (offset_ratio * body.height_px);
+      set(Keypoint::kWaist, body.com);
       level = 2;
     }
   }
@@ -200,7 +230,7 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
 
   // Level 5: the hips.
   if (max_level >= 5 && level == 4) {
-    if (const std::optional<Pair> hips = find_hips(body, options_)) {
+    if (const std::optional<Pair> hips = find_hips(body, options_, direction)) {
       const Pair sides = left_right(*hips, depth, direction, body.height_px);
       set(Keypoint::kHipLeft, sides[0]);
       set(Keypoint::kHipRight, sides[1]);
@@ -210,7 +240,7 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
 
   skeleton.model_level = level;
   for (const Keypoint k : core::keypoints_of_level(level)) {
-    emit(skeleton, k, at[static_cast<std::size_t>(core::index_of(k))], person, depth);
+    emit(skeleton, k, at[static_cast<std::size_t>(core::index_of(k))], person, depth, options_.joint_depth_offset_m);
   }
   return skeleton;
 }

@@ -3,8 +3,12 @@
 // along the upper-body axis minus its offset, the neck at 75 %, the feet (eq. 3.8, 3.9), the hips by scanning
 // orthogonally to the axis with an inward offset, left/right from the movement direction, 3D for each joint,
 // and the five model levels. An axis more than 25 degrees from vertical (turned by raised arms) is replaced by
-// the lower body's axis or the vertical for the head and hip searches. `auto` uses the highest level whose inputs are valid in the frame and never
-// emits a joint it could not find. Thread-safety: const methods are safe from any thread.
+// the lower body's axis or the vertical for the head and hip searches. Depth: the waist, the region's centre
+// of mass rather than a surface point, takes the silhouette's disparity (robust, so speed is not the noise of
+// one pixel); every other key point its own through the look-up (report 3.3); all are then moved back along
+// their ray by joint_depth_offset_m, since joint centres lie inside the body, behind the surface that stereo sees.
+// `auto` uses the highest level whose inputs are valid in the frame and never emits a joint it could not find.
+// Thread-safety: const methods are safe from any thread.
 #pragma once
 
 #include <string>
@@ -18,12 +22,21 @@
 namespace smc::pose {
 
 struct PoseOptions {
-  int model_level = 0;               // 0 = auto, else the highest level to build (1..5)
-  double neck_ratio = 0.75;          // neck at this fraction from the waist to the head (report)
+  int model_level = 0;  // 0 = auto, else the highest level to build (1..5)
+  // Neck at this fraction of the way from the waist to the head. The report's 75 % measures from the centre
+  // of mass; from the hip joints (where the raised waist is) the shoulders' midpoint lies at about 70 %
+  // (anthropometric ratios: hip 0.53, shoulder 0.81, head centre 0.935 of the height).
+  double neck_ratio = 0.70;
   double head_offset_ratio = 0.065;  // head centre below the silhouette top, fraction of the body height
   double min_elongation = 1.5;       // principal axis needs an elongated region (report 3.4)
   double min_leg_ratio = 0.3;        // a foot must lie this far below the waist, fraction of the body height
-  double hip_inward_ratio = 0.5;     // hips moved inward from the silhouette edge, fraction of half width
+  // Seen from the side, the silhouette's centre of mass lies below the hip joints (the spread legs widen the
+  // lower body); when walking parallel to the camera the waist is raised along the axis by this fraction of
+  // the body height (0 = the report's centre of mass everywhere).
+  double waist_offset_ratio = 0.05;
+  double hip_inward_ratio = 0.5;           // hips moved inward from the silhouette edge, fraction of half width
+  double hip_inward_ratio_lateral = 0.85;  // the same when walking parallel to the camera (side view)
+  double joint_depth_offset_m = 0.08;      // joints lie behind the surface the camera sees: pushed back along the ray
 
   std::vector<std::string> validate() const;
 };

@@ -12,6 +12,9 @@ std::vector<std::string> PoseOptions::validate() const {
   v.in_range("min_elongation", min_elongation, 1.0, 10.0);
   v.in_range("min_leg_ratio", min_leg_ratio, 0.0, 0.6);
   v.in_range("hip_inward_ratio", hip_inward_ratio, 0.0, 1.0);
+  v.in_range("hip_inward_ratio_lateral", hip_inward_ratio_lateral, 0.0, 1.0);
+  v.in_range("waist_offset_ratio", waist_offset_ratio, 0.0, 0.2);
+  v.in_range("joint_depth_offset_m", joint_depth_offset_m, 0.0, 0.3);
   return v.take();
 }
 

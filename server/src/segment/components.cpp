@@ -98,8 +98,8 @@ int ComponentSelector::pick_primary(bool use_motion, const cv::Point2d& seed_px,
 }
 
 int ComponentSelector::select(const cv::Mat& region, const cv::Rect& roi, const cv::Rect& window, const cv::Mat& motion,
-                              const cv::Point2d& seed_px, const cv::Rect& remembered_box,
-                              double remembered_area_px, int min_area_px, cv::Mat& person_mask, cv::Rect& kept_box) {
+                              const cv::Point2d& seed_px, const cv::Rect& remembered_box, double remembered_area_px,
+                              int min_area_px, cv::Mat& person_mask, cv::Rect& kept_box) {
   kept_box = cv::Rect();
   if (roi.empty()) return 0;
   const cv::Rect box = mask_stats(region, roi).bbox;

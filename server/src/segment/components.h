@@ -4,8 +4,9 @@
 // search window is a background surface at the person's depth, not a person (the window is grown around
 // them). Small detached parts lying inside the person's box (a hand or head cut off by a disparity hole) are
 // kept with it, and so are the parts lying inside the box remembered from the last frame: when only a waving
-// arm overlaps the motion, the body it is cut off from still belongs to the person. Labels only the tight box of the region, and gathers the statistics in its own single pass.
-// One call per person. Thread-safety: not thread-safe (owns label buffers).
+// arm overlaps the motion, the body it is cut off from still belongs to the person. Labels only the tight box of the
+// region, and gathers the statistics in its own single pass. One call per person. Thread-safety: not thread-safe (owns
+// label buffers).
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -22,8 +23,8 @@ class ComponentSelector {
   // of at least min_area_px qualifies; kept_box: a box holding every pixel written. remembered: the person's
   // box and area in the last frame (empty box: none).
   int select(const cv::Mat& region, const cv::Rect& roi, const cv::Rect& window, const cv::Mat& motion,
-             const cv::Point2d& seed_px, const cv::Rect& remembered_box, double remembered_area_px,
-             int min_area_px, cv::Mat& person_mask, cv::Rect& kept_box);
+             const cv::Point2d& seed_px, const cv::Rect& remembered_box, double remembered_area_px, int min_area_px,
+             cv::Mat& person_mask, cv::Rect& kept_box);
 
  private:
   struct Component {

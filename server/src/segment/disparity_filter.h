@@ -1,10 +1,10 @@
 // Disparity filtering (report 3.2 step 4): inside a search window, keep the pixels whose disparity lies in a
 // band around the person's disparity (their depth +- depth_band_m), drop those within floor_margin_m of the
 // fitted floor plane or within kFloorNoiseSigmas of its measured disparity noise (whichever is more: a noisy
-// floor would otherwise survive in speckles that join the feet), then clean up with a 3x3 opening (isolated floor and speckle survivors) and a closing
-// (holes of the SAD disparity), both with square kernels so that open-then-close is erode 3, dilate 3 + k - 1,
-// erode k (the two dilations compose). Works on the window only; buffers are image-size and reused.
-// Thread-safety: not thread-safe (owns the buffers).
+// floor would otherwise survive in speckles that join the feet), then clean up with a 3x3 opening (isolated floor and
+// speckle survivors) and a closing (holes of the SAD disparity), both with square kernels so that open-then-close is
+// erode 3, dilate 3 + k - 1, erode k (the two dilations compose). Works on the window only; buffers are image-size and
+// reused. Thread-safety: not thread-safe (owns the buffers).
 #pragma once
 
 #include <opencv2/core.hpp>

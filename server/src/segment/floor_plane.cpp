@@ -135,15 +135,21 @@ bool FloorPlane::fit(const cv::Mat& disparity16, const cv::Rect& exclude, cv::Ve
     return false;
   }
   plane = best;
-  // Noise: the median absolute residual of the samples near the plane, as a standard deviation.
-  residuals_.clear();
-  for (const cv::Point3f& sample : samples_) {
-    const double r = residual(plane, sample);
-    if (r < kNoiseWindowPx) residuals_.push_back(static_cast<float>(r));
+  // Noise: the median absolute residual of the samples near the plane, as a standard deviation; twice, the
+  // second time without the residuals beyond 3 sigma (a wall or the feet next to the floor).
+  double window_px = kNoiseWindowPx;
+  for (int pass = 0; pass < 2; ++pass) {
+    residuals_.clear();
+    for (const cv::Point3f& sample : samples_) {
+      const double r = residual(plane, sample);
+      if (r < window_px) residuals_.push_back(static_cast<float>(r));
+    }
+    if (residuals_.empty()) break;
+    const auto middle = residuals_.begin() + static_cast<std::ptrdiff_t>(residuals_.size() / 2);
+    std::nth_element(residuals_.begin(), middle, residuals_.end());
+    noise_px = kMadToSigma * *middle;
+    window_px = std::max(3.0 * noise_px, 1.0 / stereo::kDisparityScale);
   }
-  const auto middle = residuals_.begin() + static_cast<std::ptrdiff_t>(residuals_.size() / 2);
-  std::nth_element(residuals_.begin(), middle, residuals_.end());
-  noise_px = kMadToSigma * *middle;
   return true;
 }
 

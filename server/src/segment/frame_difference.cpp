@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "segment/mask_stats.h"
 
 namespace smc::segment {
 namespace {
@@ -23,6 +24,7 @@ void DoubleFrameDifference::reset() {
   diff_previous_.release();
   diff_current_.release();
   motion_.release();
+  written_ = cv::Rect();
 }
 
 int DoubleFrameDifference::noise_threshold(const cv::Mat& difference) {
@@ -59,10 +61,21 @@ bool DoubleFrameDifference::push(const cv::Mat& grey) {
   }
   if (frames_ >= 2) {
     cv::bitwise_and(diff_previous_, diff_current_, intersection_);  // eq. 2.8
-    const cv::Rect all(0, 0, grey.cols, grey.rows);
-    morphology_.dilate(intersection_, dilated_, all, kCloseRadiusPx);
-    morphology_.erode(dilated_, closed_, all, kCloseRadiusPx);
-    morphology_.open(closed_, motion_, all, 1);
+    for (cv::Mat* buffer : {&dilated_, &closed_, &motion_}) (*buffer)(written_).setTo(0);
+    written_ = cv::Rect();
+    const cv::Rect box = mask_stats(intersection_, cv::Rect(0, 0, grey.cols, grey.rows)).bbox;
+    if (!box.empty()) {
+      // Closing then opening: every result lies within the box grown by r_close (dilation) + 1 (opening).
+      const cv::Rect image(0, 0, grey.cols, grey.rows);
+      const auto grow = [&image](const cv::Rect& r, int by) {
+        return cv::Rect(r.x - by, r.y - by, r.width + 2 * by, r.height + 2 * by) & image;
+      };
+      const cv::Rect closed_box = grow(box, kCloseRadiusPx);
+      morphology_.dilate(intersection_, dilated_, closed_box, kCloseRadiusPx);
+      morphology_.erode(dilated_, closed_, closed_box, kCloseRadiusPx);
+      written_ = grow(closed_box, 1);
+      morphology_.open(closed_, motion_, written_, 1);
+    }
   }
   if (frames_ >= 1) cv::swap(diff_previous_, diff_current_);
   grey.copyTo(previous_);

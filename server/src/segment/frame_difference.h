@@ -7,6 +7,7 @@
 // global illumination change, which moves the median, does not turn the whole frame into "motion"); and the
 // intersection is closed (5x5) before the 3x3 opening against noise: on smooth textures the difference is thin
 // edge fragments that an opening alone would erase, while an isolated noise pixel stays isolated when closed.
+// The clean-up runs on the bounding box of the intersection only (grown by the kernels' reach).
 // Thread-safety: not thread-safe (keeps the previous frame and difference).
 #pragma once
 
@@ -45,6 +46,7 @@ class DoubleFrameDifference {
   cv::Mat diff_current_;   // d_n
   cv::Mat intersection_, dilated_, closed_;
   cv::Mat motion_;
+  cv::Rect written_;  // where dilated_, closed_ and motion_ may be non-zero
   BinaryMorphology morphology_;
   std::array<int, 256> histogram_{};
 };

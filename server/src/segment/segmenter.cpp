@@ -122,7 +122,7 @@ bool Segmenter::segment_from(const Seed& seed, const cv::Mat& motion, const cv::
   }
   describe_mask(mask, kept_box, person);
   if (!person.found) return false;
-  person.disparity_px = median_disparity(disparity16, mask, person.bbox, band, histogram_).value_or(seed.disparity_px);
+  person.disparity_px = robust_disparity(disparity16, mask, person.bbox, band, histogram_).value_or(seed.disparity_px);
   person.depth_m = geometry_.depth_at_disparity(person.disparity_px);
   person.mask = mask;
   return true;

@@ -1,7 +1,11 @@
 // Segmentation of the moving person (report 2.2.1 eq. 2.6-2.8 and 3.2): double frame difference of the
-// rectified left images, its centre of mass, the disparity there through the ROI look-up, a disparity band
-// around it, removal of the floor (its plane fitted in disparity space), clean-up, and the centre of mass of
-// the filtered region. Remembers the last silhouette so that a person who stops moving stays segmented.
+// rectified left images (frame_difference.h), its centre of mass, the mover's disparity, a disparity band
+// around it inside a window around the motion, removal of the floor (its plane fitted in disparity space,
+// floor_plane.h), clean-up (disparity_filter.h), the person's connected components (components.h), and the
+// centre of mass of the result. The mover's disparity is read from the previous frame's disparity (where the
+// motion mask shows it) as the upper quartile under the mask: what a mover uncovers is always farther.
+// Remembers the last silhouette: a person who stops moving, or of whom only an arm moves, stays segmented
+// whole for memory_frames; a global illumination change (no or whole-frame "motion") is bridged the same way.
 // Thread-safety: not thread-safe (keeps the previous frames).
 #pragma once
 
@@ -26,12 +30,12 @@ struct SegmentOptions {
   double max_motion_fraction = 0.4;     // above this the "motion" is a scene change (illumination): use memory
   double depth_band_m = 0.6;            // disparity band: person depth +- this (report 3.2 step 4)
   double search_margin = 0.35;          // spatial window around the motion box, as a fraction of its height
-  bool remove_floor = true;             // drop pixels within floor_margin_m of the fitted floor plane
-  double floor_margin_m = 0.04;
-  int floor_refresh_frames = 10;       // the floor plane is refitted (and smoothed) every this many frames
-  int close_kernel_px = 5;             // morphological closing of the filtered region (odd)
-  double min_person_fraction = 0.002;  // silhouette area / image area below which nobody is there
-  int memory_frames = 45;              // frames the last person is kept while nothing moves
+  bool remove_floor = true;             // drop pixels near the fitted floor plane: within floor_margin_m or
+  double floor_margin_m = 0.04;         // 1.5 sigma of the floor's measured disparity noise, whichever is more
+  int floor_refresh_frames = 10;        // the floor plane is refitted (and smoothed) every this many frames
+  int close_kernel_px = 5;              // morphological closing of the filtered region (odd)
+  double min_person_fraction = 0.002;   // silhouette area / image area below which nobody is there
+  int memory_frames = 45;               // frames the last person is kept while nothing moves
 
   std::vector<std::string> validate() const;
 };
@@ -42,7 +46,7 @@ struct Silhouette {
   cv::Rect bbox;       // of mask
   cv::Point2d com_px;  // centre of mass of mask (eq. 3.1, 3.2)
   double area_px = 0;
-  double disparity_px = 0;  // person's disparity: median of the mask's valid disparities
+  double disparity_px = 0;  // person's disparity: interquartile mean of the mask's valid disparities
   double depth_m = 0;
 };
 

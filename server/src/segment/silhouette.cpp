@@ -1,5 +1,7 @@
 #include "segment/silhouette.h"
 
+#include <algorithm>
+
 #include "core/check.h"
 #include "segment/mask_stats.h"
 #include "stereo/matcher.h"
@@ -14,7 +16,7 @@ void describe_mask(const cv::Mat& mask, const cv::Rect& roi, Silhouette& silhoue
   silhouette.com_px = stats.com_px;
 }
 
-std::optional<double> median_disparity(const cv::Mat& disparity16, const cv::Mat& mask, const cv::Rect& roi,
+std::optional<double> robust_disparity(const cv::Mat& disparity16, const cv::Mat& mask, const cv::Rect& roi,
                                        const DisparityBand& band, std::vector<int>& histogram) {
   if (band.empty() || roi.empty()) return std::nullopt;
   histogram.assign(static_cast<std::size_t>(band.high16 - band.low16 + 1), 0);
@@ -29,13 +31,18 @@ std::optional<double> median_disparity(const cv::Mat& disparity16, const cv::Mat
     }
   }
   if (count == 0) return std::nullopt;
-  const int half = (count + 1) / 2;
-  int seen = 0;
-  for (std::size_t i = 0; i < histogram.size(); ++i) {
-    seen += histogram[i];
-    if (seen >= half) return static_cast<double>(static_cast<int>(i) + band.low16) / stereo::kDisparityScale;
+  // Mean of the values ranked in [count/4, 3 count/4): each bin contributes the part of it in that range.
+  const double from = 0.25 * count, to = 0.75 * count;
+  double seen = 0, sum = 0, weight = 0;
+  for (std::size_t i = 0; i < histogram.size() && seen < to; ++i) {
+    const double n = histogram[i];
+    const double taken = std::max(0.0, std::min(seen + n, to) - std::max(seen, from));
+    sum += taken * (static_cast<double>(i) + band.low16);
+    weight += taken;
+    seen += n;
   }
-  return std::nullopt;  // unreachable: the histogram holds count values
+  if (weight <= 0) return static_cast<double>(band.low16) / stereo::kDisparityScale;  // unreachable for count > 0
+  return sum / weight / stereo::kDisparityScale;
 }
 
 Silhouette silhouette_from_mask(const cv::Mat& mask, double disparity_px, const stereo::RectifiedGeometry& geometry) {

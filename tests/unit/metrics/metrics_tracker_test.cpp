@@ -10,6 +10,7 @@
 #include "core/check.h"
 #include "segment/silhouette.h"
 #include "unit/segment/test_geometry.h"
+#include "unit/segment/test_timing.h"
 
 namespace smc::metrics {
 namespace {
@@ -139,7 +140,9 @@ TEST_F(MetricsFixture, IsFastAt320x240) {
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / kRuns;
   std::printf("metrics: %.3f ms per person\n", ms);
   EXPECT_GT(area, 0);
-  EXPECT_LT(ms, 0.5);
+  if (test::kTimingIsMeaningful) {
+    EXPECT_LT(ms, 0.5);
+  }
 }
 
 TEST(MetricsOptions, ValidateNamesTheField) {

@@ -26,7 +26,7 @@ TEST(Config, DefaultsComeFromTheReportAndAreValid) {
   EXPECT_EQ(config.stereo.speckle_window_size, 255);  // surface validation size
   EXPECT_EQ(config.stereo.texture_threshold, 0);      // texture validation off
   EXPECT_EQ(config.stereo.uniqueness_ratio, 0);       // uniqueness validation off
-  EXPECT_DOUBLE_EQ(config.pose.neck_ratio, 0.75);
+  EXPECT_DOUBLE_EQ(config.pose.neck_ratio, 0.70);     // the report's 75 % is from the centre of mass: pose_estimator.h
   EXPECT_EQ(config.metrics.speed_window_frames, 5);
 }
 
@@ -50,10 +50,12 @@ TEST(Config, PatchChangesOnlyWhatItNames) {
 TEST(Config, RefusalsNameTheField) {
   EXPECT_EQ(patch_error({{"stereo", {{"num_disparities", 50}}}}),
             "stereo.num_disparities must be a positive multiple of 16, got 50");
-  EXPECT_EQ(patch_error({{"stereo", {{"num_disparities", "64"}}}}), "stereo.num_disparities must be an integer, got \"64\"");
+  EXPECT_EQ(patch_error({{"stereo", {{"num_disparities", "64"}}}}),
+            "stereo.num_disparities must be an integer, got \"64\"");
   EXPECT_EQ(patch_error({{"stereo", {{"foo", 1}}}}), "unknown field stereo.foo");
   EXPECT_EQ(patch_error({{"camera", {}}}), "unknown configuration section \"camera\"");
-  EXPECT_EQ(patch_error({{"stereo", {{"matcher", "census"}}}}), "stereo.matcher must be \"bm\" or \"sgbm\", got \"census\"");
+  EXPECT_EQ(patch_error({{"stereo", {{"matcher", "census"}}}}),
+            "stereo.matcher must be \"bm\" or \"sgbm\", got \"census\"");
   EXPECT_EQ(patch_error({{"pose", {{"model_level", 9}}}}), "pose.model_level must be in [0, 5], got 9");
   EXPECT_EQ(patch_error(nlohmann::json::array()), "configuration must be a JSON object, got []");
 }

@@ -10,6 +10,7 @@
 #include "segment/silhouette.h"
 #include "unit/pose/figures.h"
 #include "unit/segment/test_geometry.h"
+#include "unit/segment/test_timing.h"
 
 namespace smc::pose {
 namespace {
@@ -90,17 +91,40 @@ TEST_F(PoseFixture, HeadOfAStickFigureIsNearTheHeadCentre) {
   // against the drawn head's 12 px semi-axis).
   EXPECT_NEAR(s[Keypoint::kHead].pixel.x, figure.head_centre.x, 1.0);
   EXPECT_NEAR(s[Keypoint::kHead].pixel.y, figure.head_centre.y, 2.5);
-  // The neck at 75 % of the way from the waist to the head.
-  const cv::Point2d waist = s[Keypoint::kWaist].pixel, head = s[Keypoint::kHead].pixel;
-  EXPECT_LT(cv::norm(s[Keypoint::kNeck].pixel - (waist + 0.75 * (head - waist))), 1e-9);
+  // The neck at neck_ratio of the way from the waist to the head; the report's 75 %.
+  PoseOptions report;
+  report.neck_ratio = 0.75;
+  const core::Skeleton r = estimate(test::draw_stick_figure(figure), report);
+  const cv::Point2d waist = r[Keypoint::kWaist].pixel, head = r[Keypoint::kHead].pixel;
+  EXPECT_LT(cv::norm(r[Keypoint::kNeck].pixel - (waist + 0.75 * (head - waist))), 1e-9);
 }
 
 TEST_F(PoseFixture, WaistIsTheCentreOfMass) {
+  // The report's waist (eq. 3.1, 3.2) when the offset toward the hips is off.
   const cv::Mat mask = test::draw_stick_figure();
-  const core::Skeleton s = estimate(mask);
+  PoseOptions options;
+  options.waist_offset_ratio = 0.0;
+  const core::Skeleton s = estimate(mask, options);
   const cv::Moments m = cv::moments(mask, true);
   EXPECT_NEAR(s[Keypoint::kWaist].pixel.x, m.m10 / m.m00, 1e-6);
   EXPECT_NEAR(s[Keypoint::kWaist].pixel.y, m.m01 / m.m00, 1e-6);
+}
+
+TEST_F(PoseFixture, WaistOffsetRaisesTheCentreOfMassAlongTheBodyInSideViews) {
+  const cv::Mat mask = test::draw_stick_figure();
+  PoseOptions options;
+  options.waist_offset_ratio = 0.05;
+  const core::Skeleton s = estimate(mask, options, Direction::kLeftToRight);
+  ASSERT_EQ(s.model_level, 5);
+  const cv::Moments m = cv::moments(mask, true);
+  const double height_px = 199 - test::StickFigure{}.top() + 1;  // the upright figure's extent
+  EXPECT_NEAR(s[Keypoint::kWaist].pixel.x, m.m10 / m.m00, 0.5);
+  EXPECT_NEAR(s[Keypoint::kWaist].pixel.y, m.m01 / m.m00 - 0.05 * height_px, 0.5);
+  // Seen from the front the centre of mass is at hip height already: no offset.
+  EXPECT_NEAR(estimate(mask, options, Direction::kBackToFront)[Keypoint::kWaist].pixel.y, m.m01 / m.m00, 1e-6);
+  // Level 1 keeps the report's centre of mass: there is no axis to raise it along.
+  options.model_level = 1;
+  EXPECT_NEAR(estimate(mask, options, Direction::kLeftToRight)[Keypoint::kWaist].pixel.y, m.m01 / m.m00, 1e-6);
 }
 
 TEST_F(PoseFixture, FeetOfAStickFigureAreAtItsFeet) {
@@ -127,6 +151,21 @@ TEST_F(PoseFixture, FeetOfAnInvertedVAreAtItsTips) {
   EXPECT_LE(cv::norm(s[Keypoint::kFootRight].pixel - cv::Point2d(tip_right)), radius);
   EXPECT_LT(s[Keypoint::kFootLeft].pixel.y, tip_left.y);
   EXPECT_LT(s[Keypoint::kFootRight].pixel.y, tip_right.y);
+}
+
+TEST_F(PoseFixture, ARaisedArmDoesNotTurnTheHeadSearchAway) {
+  // Waving: an arm raised up and out turns the upper body's principal axis far from vertical, and a march
+  // along it would leave the torso through the shoulder (report 3.4's rule alone misses the head).
+  const test::StickFigure figure;
+  cv::Mat mask = test::draw_stick_figure(figure);
+  cv::line(mask, {150, 66}, {112, 34}, cv::Scalar(255), 7);  // shoulder to hand, above the head's top
+  const core::Skeleton s = estimate(mask);
+  ASSERT_GE(s.model_level, 3);
+  EXPECT_NEAR(s[Keypoint::kHead].pixel.x, figure.head_centre.x, 4.0) << s[Keypoint::kHead].pixel;
+  EXPECT_NEAR(s[Keypoint::kHead].pixel.y, figure.head_centre.y, 4.0) << s[Keypoint::kHead].pixel;
+  // The hips stay level: scanned across the legs' axis, not the arm-turned whole-body axis.
+  ASSERT_EQ(s.model_level, 5);
+  EXPECT_NEAR(s[Keypoint::kHipLeft].pixel.y, s[Keypoint::kHipRight].pixel.y, 2.0);
 }
 
 TEST_F(PoseFixture, HipsAreInsideTheTorsoOnBothSides) {
@@ -230,19 +269,41 @@ TEST_F(PoseFixture, LeftAndRightFollowTheMovementDirection) {
 
 TEST_F(PoseFixture, ThreeDimensionsComeFromTheDisparityWithConfidence) {
   const cv::Mat mask = test::draw_stick_figure();
-  const core::Skeleton s = estimate(mask);
+  PoseOptions options;
+  options.joint_depth_offset_m = 0.0;
+  const core::Skeleton s = estimate(mask, options);
   ASSERT_EQ(s.model_level, 5);
   const double depth_m = geometry_.depth_at_disparity(kPersonPx);
   for (const Keypoint k : core::keypoints_of_level(5)) {
     EXPECT_NEAR(s[k].position_m.z, depth_m, 1e-6) << core::name_of(k);
     const cv::Point3d expected = geometry_.reproject(s[k].pixel, kPersonPx);
     EXPECT_LT(cv::norm(s[k].position_m - expected), 1e-9);
-    if (s[k].depth == core::DepthSource::kDirect) {
+    if (k == Keypoint::kWaist) {
+      // The centre of mass takes the region's depth, with full confidence.
+      EXPECT_EQ(s[k].depth, core::DepthSource::kBodyDepth);
+      EXPECT_DOUBLE_EQ(s[k].confidence, 1.0);
+    } else if (s[k].depth == core::DepthSource::kDirect) {
       EXPECT_DOUBLE_EQ(s[k].confidence, 1.0);
     } else {
       EXPECT_EQ(s[k].depth, core::DepthSource::kRoiAverage) << core::name_of(k);
       EXPECT_DOUBLE_EQ(s[k].confidence, 0.8);
     }
+  }
+  EXPECT_EQ(depth_->stats().body_depth, 0);  // the waist's region depth is not a fallback
+}
+
+TEST_F(PoseFixture, JointsArePushedBackAlongTheirRays) {
+  const cv::Mat mask = test::draw_stick_figure();
+  PoseOptions options;
+  options.joint_depth_offset_m = 0.1;
+  const core::Skeleton s = estimate(mask, options);
+  ASSERT_EQ(s.model_level, 5);
+  for (const Keypoint k : core::keypoints_of_level(5)) {
+    const cv::Point3d surface = geometry_.reproject(s[k].pixel, kPersonPx);
+    EXPECT_NEAR(cv::norm(s[k].position_m), cv::norm(surface) + 0.1, 1e-9) << core::name_of(k);
+    EXPECT_LT(cv::norm(s[k].position_m * (1.0 / cv::norm(s[k].position_m)) - surface * (1.0 / cv::norm(surface))),
+              1e-12);  // the same ray: the pixel does not move
+    EXPECT_LT(cv::norm(geometry_.project(s[k].position_m) - s[k].pixel), 1e-6);
   }
 }
 
@@ -251,16 +312,20 @@ TEST_F(PoseFixture, HolesInTheDisparityUseTheRoiThenTheBodyDepth) {
   disparity_ = cv::Mat::zeros(geometry_.image_size, CV_16SC1);
   disparity_(cv::Rect(0, 0, 320, 60)).setTo(test::to_fixed(kPersonPx));  // only the head has disparity
   disparity_(cv::Rect(155, 44, 11, 11)).setTo(0);  // but not at or next to the head key point itself
-  const core::Skeleton s = estimate(mask);
+  PoseOptions options;
+  options.joint_depth_offset_m = 0.0;
+  const core::Skeleton s = estimate(mask, options);
   ASSERT_EQ(s.model_level, 5);
   EXPECT_EQ(s[Keypoint::kHead].depth, core::DepthSource::kRoiAverage);
   EXPECT_EQ(s[Keypoint::kFootLeft].depth, core::DepthSource::kBodyDepth);
   EXPECT_DOUBLE_EQ(s[Keypoint::kFootLeft].confidence, 0.5);
   EXPECT_NEAR(s[Keypoint::kFootLeft].position_m.z, geometry_.depth_at_disparity(kPersonPx), 1e-9);
-  int body = 0;
-  for (const Keypoint k : core::keypoints_of_level(5)) body += s[k].depth == core::DepthSource::kBodyDepth ? 1 : 0;
-  EXPECT_EQ(depth_->stats().body_depth, body);
-  EXPECT_GE(body, 4);
+  int fallbacks = 0;
+  for (const Keypoint k : core::keypoints_of_level(5)) {
+    if (k != Keypoint::kWaist && s[k].depth == core::DepthSource::kBodyDepth) ++fallbacks;
+  }
+  EXPECT_EQ(depth_->stats().body_depth, fallbacks);
+  EXPECT_GE(fallbacks, 4);
 }
 
 TEST_F(PoseFixture, TiltedFigureKeepsItsJointsInside) {
@@ -294,7 +359,9 @@ TEST_F(PoseFixture, IsFastAt320x240) {
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / kRuns;
   std::printf("pose: %.3f ms per person\n", ms);
   EXPECT_EQ(levels, 5 * kRuns);
-  EXPECT_LT(ms, 0.5);
+  if (test::kTimingIsMeaningful) {
+    EXPECT_LT(ms, 0.5);
+  }
 }
 
 TEST(PoseOptions, ValidateNamesTheField) {

@@ -43,6 +43,15 @@ TEST(FloorPlane, ToleratesDisparityNoiseAndIsDeterministic) {
   EXPECT_DOUBLE_EQ(first.disparity_at(100, 200), second.disparity_at(100, 200));
 }
 
+TEST(FloorPlane, MeasuresTheFloorsDisparityNoise) {
+  const stereo::RectifiedGeometry g = test::make_geometry();
+  FloorPlane clean, noisy;
+  ASSERT_TRUE(clean.update(floor_scene(g, 0.0), g, cv::Rect(), 10));
+  ASSERT_TRUE(noisy.update(floor_scene(g, 0.3), g, cv::Rect(), 10));
+  EXPECT_LT(clean.noise_px(), 0.05);  // the 1/16 px quanta only
+  EXPECT_NEAR(noisy.noise_px(), 0.3, 0.06);
+}
+
 TEST(FloorPlane, AWallIsNotAFloor) {
   const stereo::RectifiedGeometry g = test::make_geometry();
   FloorPlane floor;

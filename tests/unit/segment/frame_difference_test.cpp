@@ -67,6 +67,57 @@ TEST(DoubleFrameDifference, ChangesAtOrBelowTheThresholdAndIsolatedPixelsAreNotM
   EXPECT_EQ(cv::countNonZero(difference.motion()), 0);
 }
 
+TEST(DoubleFrameDifference, CameraNoiseRaisesTheThreshold) {
+  // Sensor noise of sigma 5 grey levels would exceed a threshold of 8 everywhere; the noise-based threshold
+  // (3 robust standard deviations of the difference) keeps it out, and a square moving by fast still shows.
+  DoubleFrameDifference difference(8);
+  cv::RNG rng(5);
+  for (int frame = 0; frame < 4; ++frame) {
+    cv::Mat image = frame_with_square(10 + 30 * frame);
+    cv::Mat noise(image.size(), CV_16SC1);
+    rng.fill(noise, cv::RNG::NORMAL, 0, 5);
+    cv::Mat noisy;
+    image.convertTo(noisy, CV_16S);
+    noisy += noise;
+    noisy.convertTo(image, CV_8U);
+    difference.push(image);
+  }
+  EXPECT_GT(difference.effective_threshold(), 15);
+  EXPECT_GE(count_in(difference.motion(), 70), kSquarePx * kSquarePx * 9 / 10);  // the square at frame n-1
+  EXPECT_LE(cv::countNonZero(difference.motion()), kSquarePx * kSquarePx * 11 / 10);
+}
+
+TEST(DoubleFrameDifference, AGlobalIlluminationStepIsNotMotion) {
+  // The step moves the median difference, so the threshold follows it: no whole-frame "motion".
+  DoubleFrameDifference difference(8);
+  difference.push(frame_with_square(40));
+  difference.push(frame_with_square(40));
+  cv::Mat brighter = frame_with_square(40) + cv::Scalar(40);
+  difference.push(brighter);
+  EXPECT_EQ(cv::countNonZero(difference.motion()), 0);
+  difference.push(brighter);
+  EXPECT_EQ(cv::countNonZero(difference.motion()), 0);
+}
+
+TEST(DoubleFrameDifference, ThinFragmentsOfAMoverAreJoinedNotErased) {
+  // On smooth textures the difference of a mover is a few thin edges; the closing joins them before the
+  // opening, which alone would erase one-pixel lines.
+  auto frame = [](int x) {
+    cv::Mat image(kSize, CV_8UC1, cv::Scalar(60));
+    for (int i = 0; i < 6; ++i) image.col(x + 3 * i).rowRange(40, 80).setTo(200);  // vertical stripes
+    return image;
+  };
+  DoubleFrameDifference difference(15);
+  difference.push(frame(20));
+  difference.push(frame(21));
+  difference.push(frame(22));
+  const cv::Mat& motion = difference.motion();
+  EXPECT_GT(cv::countNonZero(motion), 10 * 30);
+  const cv::Rect box = cv::boundingRect(motion);
+  EXPECT_GE(box.y, 38);
+  EXPECT_LE(box.y + box.height, 82);
+}
+
 TEST(DoubleFrameDifference, ResetForgetsThePreviousFrames) {
   DoubleFrameDifference difference(15);
   difference.push(frame_with_square(10));

@@ -6,6 +6,7 @@
 #include <chrono>
 
 #include "unit/segment/test_geometry.h"
+#include "unit/segment/test_timing.h"
 
 namespace smc::segment {
 namespace {
@@ -160,6 +161,26 @@ TEST(Segmenter, SegmentsTheWholeBodyWhenOnlyAnArmMoves) {
   }
 }
 
+TEST(Segmenter, KeepsTheBodyWhenOnlyADetachedArmOverlapsTheMotion) {
+  // The waving arm is cut off from the body by a disparity gap: the component that overlaps the motion is
+  // the arm alone, and the remembered body is kept with it.
+  const Scene scene;
+  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
+  int x = 60;
+  for (int frame = 0; frame < 5; ++frame, x += 4) segmenter.segment(scene.left(x), scene.disparity(x));
+  x -= 4;
+  for (int frame = 0; frame < 8; ++frame) {
+    const cv::Rect arm(x + Scene::kWidth + 4, 100 + (frame % 2) * 3, 8, 30);  // 4 px away from the body
+    const SegmentationResult& result = segmenter.segment(scene.left(x, 0, arm), scene.disparity(x, arm));
+    ASSERT_EQ(result.people.size(), 1u) << frame;
+    const Silhouette& person = result.people[0];
+    EXPECT_EQ(person.bbox.x, x) << frame;
+    EXPECT_EQ(person.bbox.y, Scene::kTop) << frame;
+    EXPECT_EQ(cv::countNonZero(person.mask(Scene::person_at(x))), Scene::kWidth * (kLowestKeptRow - Scene::kTop + 1))
+        << frame;
+  }
+}
+
 TEST(Segmenter, RecoversWithinAFewFramesAfterABrightnessStep) {
   const Scene scene;
   Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
@@ -226,7 +247,9 @@ TEST(Segmenter, IsFastAt320x240) {
   }
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / kRuns;
   std::printf("segmentation: %.3f ms per 320x240 frame\n", ms);
-  EXPECT_LT(ms, 2.0);
+  if (test::kTimingIsMeaningful) {
+    EXPECT_LT(ms, 2.0);
+  }
 }
 
 TEST(SegmentOptions, ValidateNamesTheField) {

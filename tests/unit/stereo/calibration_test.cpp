@@ -15,9 +15,10 @@ using ::testing::HasSubstr;
 
 class CalibrationFile : public ::testing::Test {
  protected:
-  std::filesystem::path path_ = std::filesystem::temp_directory_path() /
-                                ("smc_calibration_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                                 "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yml");
+  std::filesystem::path path_ =
+      std::filesystem::temp_directory_path() /
+      ("smc_calibration_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+       ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yml");
   void TearDown() override { std::filesystem::remove(path_); }
 
   std::string load_error() {
@@ -81,7 +82,9 @@ TEST(CalibrationValidation, BaselineInMillimetresIsCaught) {
   EXPECT_THAT(validation_errors(c), ::testing::Contains(HasSubstr("millimetres given?")));
 }
 
-TEST(CalibrationValidation, ValidRigHasNoErrors) { EXPECT_TRUE(validation_errors(testing::make_test_calibration()).empty()); }
+TEST(CalibrationValidation, ValidRigHasNoErrors) {
+  EXPECT_TRUE(validation_errors(testing::make_test_calibration()).empty());
+}
 
 }  // namespace
 }  // namespace smc::stereo
