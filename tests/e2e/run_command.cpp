@@ -12,15 +12,17 @@ namespace smc::e2e {
 namespace {
 
 std::string quoted(const std::string& argument) {
-  std::string out = "'";
+  // Built character by character: GCC 12 warns falsely (-Wrestrict, PR 105329) on string + literal here.
+  std::string out(1, '\'');
   for (const char c : argument) {
     if (c == '\'') {
-      out += "'\\''";
+      for (const char q : {'\'', '\\', '\'', '\''}) out.push_back(q);
     } else {
-      out += c;
+      out.push_back(c);
     }
   }
-  return out + "'";
+  out.push_back('\'');
+  return out;
 }
 
 std::string read_file(const std::filesystem::path& path) {
@@ -37,8 +39,9 @@ CommandResult run_stereomocap(const std::vector<std::string>& arguments) {
   const std::filesystem::path out_file = scratch.path() / "out.txt";
   const std::filesystem::path err_file = scratch.path() / "err.txt";
   std::string command = quoted(SMC_BINARY);
-  for (const std::string& argument : arguments) command += " " + quoted(argument);
-  command += " >" + quoted(out_file.string()) + " 2>" + quoted(err_file.string()) + " </dev/null";
+  for (const std::string& argument : arguments) command.append(" ").append(quoted(argument));
+  command.append(" >").append(quoted(out_file.string())).append(" 2>").append(quoted(err_file.string()));
+  command.append(" </dev/null");
   const int status = std::system(command.c_str());
   CommandResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
