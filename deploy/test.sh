@@ -9,7 +9,8 @@ cmake_flags=()
 if [[ ${1:-} == --sanitize ]]; then
   shift
   build_dir="$repo/build-asan"
-  cmake_flags+=(-DSMC_SANITIZE=address,undefined -DCMAKE_BUILD_TYPE=RelWithDebInfo)
+  # Warnings are errors in the normal build only: GCC 12 raises false -Wmaybe-uninitialized under ASan.
+  cmake_flags+=(-DSMC_SANITIZE=address,undefined -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSMC_WERROR=OFF)
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 fi
