@@ -61,14 +61,17 @@ double band_weight(double wavelength_m, double footprint_m) {
   return std::clamp(wavelength_m / footprint_m * 0.5 - 1.0, 0.0, 1.0);
 }
 
-double fbm_2d(double x, double y, std::uint32_t key, const FbmSpec& spec, double footprint_m) {
+// Sums band-limited octaves of a value-noise sampler (sample(inverse_wavelength, octave_key) in [0, 1]),
+// normalised by the octaves' total energy; shared by the 2D and 3D noises.
+template <typename Sampler>
+double fbm(std::uint32_t key, const FbmSpec& spec, double footprint_m, const Sampler& sample) {
   double sum = 0.0, amplitude = 1.0, energy = 0.0, wavelength = spec.wavelength_m;
   for (int octave = 0; octave < spec.octaves; ++octave) {
     energy += amplitude * amplitude;
     const double weight = band_weight(wavelength, footprint_m);
     if (weight > 0.0) {
       const double inverse = 1.0 / wavelength;
-      sum += amplitude * weight * (value_noise_2d(x * inverse, y * inverse, octave_key(key, octave)) - 0.5);
+      sum += amplitude * weight * (sample(inverse, octave_key(key, octave)) - 0.5);
     }
     amplitude *= spec.gain;
     wavelength *= 0.5;
@@ -76,20 +79,15 @@ double fbm_2d(double x, double y, std::uint32_t key, const FbmSpec& spec, double
   return energy > 0.0 ? sum / std::sqrt(energy) : 0.0;
 }
 
+double fbm_2d(double x, double y, std::uint32_t key, const FbmSpec& spec, double footprint_m) {
+  return fbm(key, spec, footprint_m,
+             [&](double inverse, std::uint32_t k) { return value_noise_2d(x * inverse, y * inverse, k); });
+}
+
 double fbm_3d(const cv::Vec3d& p, std::uint32_t key, const FbmSpec& spec, double footprint_m) {
-  double sum = 0.0, amplitude = 1.0, energy = 0.0, wavelength = spec.wavelength_m;
-  for (int octave = 0; octave < spec.octaves; ++octave) {
-    energy += amplitude * amplitude;
-    const double weight = band_weight(wavelength, footprint_m);
-    if (weight > 0.0) {
-      const double inverse = 1.0 / wavelength;
-      sum += amplitude * weight *
-             (value_noise_3d(p[0] * inverse, p[1] * inverse, p[2] * inverse, octave_key(key, octave)) - 0.5);
-    }
-    amplitude *= spec.gain;
-    wavelength *= 0.5;
-  }
-  return energy > 0.0 ? sum / std::sqrt(energy) : 0.0;
+  return fbm(key, spec, footprint_m, [&](double inverse, std::uint32_t k) {
+    return value_noise_3d(p[0] * inverse, p[1] * inverse, p[2] * inverse, k);
+  });
 }
 
 double filtered_lines(double position, double period, double width, double footprint) {
