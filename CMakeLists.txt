@@ -14,6 +14,12 @@ option(SMC_WERROR "Treat compiler warnings as errors" OFF)
 option(SMC_SANITIZE "Sanitizers to build with: address,undefined | thread | empty" "")
 set(SMC_SANITIZE "" CACHE STRING "Sanitizers: address,undefined | thread | empty")
 
+# ccache, where installed, shares object files between build folders and rebuilds.
+find_program(SMC_CCACHE ccache)
+if(SMC_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${SMC_CCACHE}")
+endif()
+
 include(cmake/warnings.cmake)
 include(cmake/sanitizers.cmake)
 

@@ -8,7 +8,7 @@ packages=(
   libopencv-dev libboost-dev libboost-system-dev nlohmann-json3-dev libeigen3-dev
   libsqlite3-dev libusb-1.0-0-dev libuvc-dev libcli11-dev libspdlog-dev libfmt-dev libturbojpeg0-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
-  clang-format chromium
+  clang-format chromium ccache opencv-doc
 )
 
 missing=()
