@@ -114,6 +114,11 @@ paths:
         '401': {$ref: '#/components/responses/Unauthorized'}
         '409': {$ref: '#/components/responses/Conflict'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '503':
+          description: record_raw was asked but the source delivers no frames (a camera is disconnected).
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Error'}
   /sessions/{id}:
     parameters:
       - $ref: '#/components/parameters/SessionId'
@@ -262,11 +267,36 @@ components:
       properties:
         source:
           type: object
-          required: [description, state, error, fps, width, height]
+          required: [description, state, connection, error, fps, width, height]
           additionalProperties: false
           properties:
             description: {type: string, example: 'recording:/path/to/recording'}
             state: {type: string, enum: [starting, running, finished, failed, stopped]}
+            connection:
+              type: object
+              description: >-
+                A live camera's connection (uvc, uvc-pair, v4l2). Unplugging never stops the server: the state
+                becomes disconnected (also sent over the WebSocket as a `source` message) and the camera is reopened
+                when it returns. Recordings and synthetic sources are always connected.
+              required: [state, error, reconnects, corrupt_frames, pairing]
+              additionalProperties: false
+              properties:
+                state: {type: string, enum: [connecting, connected, disconnected]}
+                error: {type: string, nullable: true, description: the last device fault}
+                reconnects: {type: integer, minimum: 0}
+                corrupt_frames: {type: integer, minimum: 0, description: frames that could not be decoded, skipped}
+                pairing:
+                  type: object
+                  nullable: true
+                  description: uvc-pair only; frames of the two cameras paired by nearest capture timestamp
+                  required: [pairs, dropped_left, dropped_right, mean_error_ms, max_error_ms]
+                  additionalProperties: false
+                  properties:
+                    pairs: {type: integer, minimum: 0}
+                    dropped_left: {type: integer, minimum: 0}
+                    dropped_right: {type: integer, minimum: 0}
+                    mean_error_ms: {type: number, minimum: 0}
+                    max_error_ms: {type: number, minimum: 0}
             error: {type: string, nullable: true}
             fps: {type: number, description: native frame rate of the source}
             width: {type: integer}
@@ -324,7 +354,7 @@ components:
       additionalProperties: {$ref: '#/components/schemas/ConfigValue'}
     Config:
       type: object
-      required: [stereo, segment, pose, direction, metrics]
+      required: [stereo, segment, pose, direction, tracking, metrics]
       additionalProperties: false
       properties:
         stereo:
@@ -344,6 +374,11 @@ components:
                 speckle_range: {type: integer}
                 roi_radius_px: {type: integer}
                 roi_max_radius_px: {type: integer}
+                region_of_interest: {type: boolean}
+                roi_margin_px: {type: integer, minimum: 0}
+                roi_search_window: {type: boolean}
+                process_width: {type: integer, minimum: 0}
+                process_height: {type: integer, minimum: 0}
         segment: {$ref: '#/components/schemas/ConfigSection'}
         pose:
           allOf:
@@ -351,9 +386,10 @@ components:
             - type: object
               required: [model_level]
               properties:
-                model_level: {type: integer, minimum: 0, maximum: 5, description: 0 auto, else the highest level}
+                model_level: {type: integer, minimum: 0, maximum: 6, description: 0 auto, else the highest level}
                 neck_ratio: {type: number}
         direction: {$ref: '#/components/schemas/ConfigSection'}
+        tracking: {$ref: '#/components/schemas/ConfigSection', description: per-joint Kalman tracking (pose/joint_tracker.h)}
         metrics: {$ref: '#/components/schemas/ConfigSection'}
     ConfigPatch:
       type: object
@@ -368,6 +404,16 @@ components:
         name: {type: string, minLength: 1, maxLength: 200}
         athlete: {type: string, maxLength: 200}
         notes: {type: string, maxLength: 4000}
+        record_raw:
+          type: boolean
+          default: false
+          description: >-
+            Also keep the session's raw stereo frames as a recording folder (proto/recording_format.md) under the
+            data folder, at `raw_recording` in the session. The session then starts from a clean pipeline state at
+            its first frame, so `stereomocap process` on the recording with the same configuration gives the same
+            CSV as frames.csv. JPEG frames are stored untouched; frames the writer cannot keep up with are dropped
+            and counted in the recording's recording.json (frames_dropped). Answers 503 when the source delivers
+            no frames.
     Summary:
       type: object
       description: Statistics over the session's stored frames (the first person of each frame).
@@ -386,7 +432,7 @@ components:
         gait_cycles: {type: integer, minimum: 0, description: two steps make one gait cycle}
         time_per_level_s:
           type: object
-          required: ['0', '1', '2', '3', '4', '5']
+          required: ['0', '1', '2', '3', '4', '5', '6']
           additionalProperties: false
           properties:
             '0': {type: number, minimum: 0}
@@ -395,7 +441,8 @@ components:
             '3': {type: number, minimum: 0}
             '4': {type: number, minimum: 0}
             '5': {type: number, minimum: 0}
-        full_model_fraction: {type: number, minimum: 0, maximum: 1, description: fraction of frames at level 5}
+            '6': {type: number, minimum: 0}
+        full_model_fraction: {type: number, minimum: 0, maximum: 1, description: fraction of frames at level 5 or 6 (the report's full model)}
     Session:
       type: object
       required: [id, name, athlete, notes, source, state, started_at, ended_at, frames, rows, summary, links]
@@ -411,6 +458,10 @@ components:
         ended_at: {type: string, format: date-time, nullable: true}
         frames: {type: integer, minimum: 0, description: stored frames, with or without people}
         rows: {type: integer, minimum: 0, description: stored CSV rows (frames x people)}
+        raw_recording:
+          type: string
+          nullable: true
+          description: The folder of the session's raw recording (record_raw), null when it has none.
         summary:
           allOf:
             - $ref: '#/components/schemas/Summary'

@@ -8,18 +8,24 @@ function(smc_folder_library name)
 endfunction()
 
 smc_folder_library(core DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
-smc_folder_library(capture DEPS smc_core ${OpenCV_LIBS})
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBUVC REQUIRED IMPORTED_TARGET libuvc)
+smc_folder_library(capture DEPS smc_core ${OpenCV_LIBS} PkgConfig::LIBUVC spdlog::spdlog Threads::Threads)
+# TurboJPEG decodes the recordings' MJPEG, at 1/2, 1/4 or 1/8 scale when the processing size asks for it (issue 7).
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
+target_link_libraries(smc_capture PUBLIC PkgConfig::TURBOJPEG)
 smc_folder_library(stereo DEPS smc_core ${OpenCV_LIBS})
 smc_folder_library(segment DEPS smc_stereo)
 smc_folder_library(pose DEPS smc_stereo smc_segment Eigen3::Eigen)
 smc_folder_library(metrics DEPS smc_pose)
 smc_folder_library(pipeline DEPS smc_capture smc_stereo smc_segment smc_pose smc_metrics)
 smc_folder_library(synth DEPS smc_capture smc_stereo)
+smc_folder_library(calibrate DEPS smc_stereo)
 smc_folder_library(eval DEPS smc_pipeline)
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/app/*.cpp)
 add_executable(stereomocap ${app_sources})
-target_link_libraries(stereomocap PRIVATE smc_pipeline smc_synth smc_eval CLI11::CLI11 spdlog::spdlog
+target_link_libraries(stereomocap PRIVATE smc_pipeline smc_synth smc_eval smc_calibrate CLI11::CLI11 spdlog::spdlog
                                           Threads::Threads smc_warnings)
 target_compile_definitions(stereomocap PRIVATE
   SMC_VERSION="${PROJECT_VERSION}"

@@ -1,5 +1,6 @@
 #include "api/json_mapping.h"
 
+#include <chrono>
 #include <cmath>
 #include <ctime>
 #include <numbers>
@@ -97,6 +98,13 @@ std::int64_t steady_ns(pipeline::SteadyClock::time_point time) {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(time.time_since_epoch()).count();
 }
 
+double unix_ms(pipeline::SteadyClock::time_point time) {
+  const auto age = pipeline::SteadyClock::now() - time;
+  const auto wall =
+      std::chrono::system_clock::now() - std::chrono::duration_cast<std::chrono::system_clock::duration>(age);
+  return std::chrono::duration<double, std::milli>(wall.time_since_epoch()).count();
+}
+
 json person_json(const core::PersonResult& person) {
   json joints = json::object();
   for (int i = 0; i < core::kKeypointCount; ++i) {
@@ -142,6 +150,7 @@ json frame_message(const pipeline::LiveFrame& frame) {
           {"index", frame.result->index},
           {"time_s", frame.result->time_s},
           {"captured_ns", steady_ns(frame.captured)},
+          {"captured_unix_ms", unix_ms(frame.captured)},
           {"processing_ms", frame.processing_ms},
           {"people", people}};
 }

@@ -32,6 +32,10 @@ struct ServerInfo {
 // Steady-clock time as nanoseconds since the clock's epoch (CLOCK_MONOTONIC on Linux, so a client on the same
 // machine can measure latency against its own monotonic clock).
 std::int64_t steady_ns(pipeline::SteadyClock::time_point time);
+// The wall-clock time of a steady-clock time point, in milliseconds since the Unix epoch (microsecond resolution),
+// so that a browser can measure capture-to-display latency against `performance.timeOrigin + performance.now()`.
+// Reads both clocks now: the result moves if the wall clock is set between capture and this call.
+double unix_ms(pipeline::SteadyClock::time_point time);
 
 nlohmann::json person_json(const core::PersonResult& person);
 nlohmann::json frame_message(const pipeline::LiveFrame& frame);

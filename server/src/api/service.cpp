@@ -1,5 +1,7 @@
 #include "api/service.h"
 
+#include <spdlog/spdlog.h>
+
 #include <fstream>
 #include <sstream>
 
@@ -13,6 +15,8 @@ using nlohmann::json;
 namespace http = net::http;
 
 constexpr std::size_t kCsvChunkBytes = 64 * 1024;
+// How long POST /sessions with record_raw waits for the processing thread to start the session at a frame.
+constexpr auto kRawStartTimeout = std::chrono::seconds(5);
 
 net::Reply ok_json(const net::Request& request, const json& body, http::status status = http::status::ok) {
   return net::json_response(status, body.dump(), request.version());
@@ -60,8 +64,18 @@ void Service::connect() {
   subscriptions_.push_back(live_.subscribe_frames([this](const pipeline::LiveFrame& frame) {
     // Serialized once here, shared by every WebSocket session.
     hub_.publish_frame(std::make_shared<const std::string>(frame_message(frame).dump()), frame.captured);
-    recorder_.add(frame.result);
+    on_frame(frame);
   }));
+  subscriptions_.push_back(live_.tap_frames([this](const core::StereoFrame& frame) { return frame_tap(frame); }));
+  if (health_) {
+    health_->set_listener([this](const capture::HealthSnapshot& snapshot) {
+      const json message = {{"type", "source"},
+                            {"state", capture::name_of(snapshot.state)},
+                            {"error", snapshot.error.empty() ? json(nullptr) : json(snapshot.error)},
+                            {"reconnects", snapshot.reconnects}};
+      hub_.publish_event(std::make_shared<const std::string>(message.dump()));
+    });
+  }
   subscriptions_.push_back(live_.subscribe_previews([this](const pipeline::PreviewFrame& preview) {
     hub_.publish_preview(preview.channel, preview.jpeg, preview.captured);
   }));
@@ -74,6 +88,7 @@ void Service::connect() {
 }
 
 void Service::disconnect() {
+  if (health_) health_->set_listener(nullptr);
   subscriptions_.clear();
   hub_.set_watch_factory(nullptr);
 }
@@ -110,7 +125,7 @@ json Service::active_session_json() const {
   const std::optional<std::int64_t> id = recorder_.recording_id();
   if (!id) return nullptr;
   const std::optional<store::SessionInfo> session = store_.get(*id);
-  return session ? session_json(*session) : json(nullptr);
+  return session ? session_body(*session) : json(nullptr);
 }
 
 net::Reply Service::status(const net::Request& request) const {
@@ -129,6 +144,7 @@ net::Reply Service::status(const net::Request& request) const {
       {{"source",
         {{"description", source.description},
          {"state", live.state},
+         {"connection", source_connection_json()},
          {"error", live.error.empty() ? json(nullptr) : json(live.error)},
          {"fps", source.fps},
          {"width", source.eye_size.width},
@@ -171,25 +187,35 @@ net::Reply Service::patch_config(const net::Request& request) {
 
 net::Reply Service::list_sessions(const net::Request& request) const {
   json sessions = json::array();
-  for (const store::SessionInfo& session : store_.list()) sessions.push_back(session_json(session));
+  for (const store::SessionInfo& session : store_.list()) sessions.push_back(session_body(session));
   return ok_json(request, {{"sessions", sessions}});
 }
 
 net::Reply Service::create_session(const net::Request& request) {
   store::NewSession session;
+  bool record_raw = false;
   try {
-    session = parse_new_session(parse_body(request.body()));
+    json body = parse_body(request.body());
+    if (body.is_object() && body.contains("record_raw")) {
+      if (!body["record_raw"].is_boolean()) {
+        throw BadRequest("record_raw must be true or false, got " + body["record_raw"].dump());
+      }
+      record_raw = body["record_raw"].get<bool>();
+      body.erase("record_raw");
+    }
+    session = parse_new_session(body);
   } catch (const BadRequest& e) {
     return error(request, http::status::bad_request, e.what());
   }
   session.source = live_.source_info().description;
+  if (record_raw) return create_raw_session(request, session);
   store::SessionInfo created;
   try {
     created = recorder_.start(session);
   } catch (const store::SessionConflict& e) {
     return error(request, http::status::conflict, e.what());
   }
-  const json body = session_json(created);
+  const json body = session_body(created);
   publish_session_event("started", body);
   net::Response response = net::json_response(http::status::created, body.dump(), request.version());
   response.set(http::field::location, body["links"]["self"].get<std::string>());
@@ -202,7 +228,7 @@ net::Reply Service::get_session(const net::Request& request, const net::PathPara
   if (!session) return error(request, http::status::not_found, no_session(params));
   // A running session's summary so far, streamed from its stored frames.
   if (session->state == store::SessionState::kActive) session->summary = store_.summarize(session->id);
-  return ok_json(request, session_json(*session));
+  return ok_json(request, session_body(*session));
 }
 
 net::Reply Service::stop_session(const net::Request& request, const net::PathParams& params) {
@@ -214,9 +240,9 @@ net::Reply Service::stop_session(const net::Request& request, const net::PathPar
         request, http::status::conflict,
         "session " + std::to_string(*id) + " is not active (" + std::string(store::name_of(existing->state)) + ")");
   }
-  const std::optional<store::SessionInfo> stopped = recorder_.stop(*id);
+  const std::optional<store::SessionInfo> stopped = stop_session_recording(*id);
   if (!stopped) return error(request, http::status::not_found, no_session(params));
-  const json body = session_json(*stopped);
+  const json body = session_body(*stopped);
   publish_session_event("stopped", body);
   return ok_json(request, body);
 }
@@ -228,8 +254,11 @@ net::Reply Service::delete_session(const net::Request& request, const net::PathP
   if (existing->state == store::SessionState::kActive) {
     return error(request, http::status::conflict, "session " + std::to_string(*id) + " is active; stop it first");
   }
+  const json body = session_body(*existing);
   store_.remove(*id);
-  publish_session_event("deleted", session_json(*existing));
+  std::error_code ignored;
+  std::filesystem::remove_all(raw_folder(*id), ignored);  // the session's raw recording goes with it
+  publish_session_event("deleted", body);
   net::Response response{http::status::no_content, request.version()};
   response.prepare_payload();
   return response;
@@ -282,9 +311,144 @@ void Service::publish_session_event(std::string_view event, const json& session)
 }
 
 void Service::stop_recording() {
-  if (const std::optional<store::SessionInfo> stopped = recorder_.stop_active()) {
-    publish_session_event("stopped", session_json(*stopped));
+  const std::optional<std::int64_t> id = recorder_.recording_id();
+  if (!id) return;
+  if (const std::optional<store::SessionInfo> stopped = stop_session_recording(*id)) {
+    publish_session_event("stopped", session_body(*stopped));
   }
+}
+
+std::filesystem::path Service::raw_folder(std::int64_t id) const {
+  return store_.database_file().parent_path() / "recordings" / ("session-" + std::to_string(id));
+}
+
+json Service::session_body(const store::SessionInfo& session) const {
+  json body = session_json(session);
+  const std::filesystem::path folder = raw_folder(session.id);
+  body["raw_recording"] = std::filesystem::exists(folder) ? json(folder.string()) : json(nullptr);
+  return body;
+}
+
+json Service::source_connection_json() const {
+  if (!health_) {
+    return {{"state", "connected"}, {"error", nullptr}, {"reconnects", 0}, {"corrupt_frames", 0}, {"pairing", nullptr}};
+  }
+  const capture::HealthSnapshot health = health_->snapshot();
+  json pairing = nullptr;
+  if (health.pairing) {
+    pairing = {{"pairs", health.pairing->pairs},
+               {"dropped_left", health.pairing->dropped_left},
+               {"dropped_right", health.pairing->dropped_right},
+               {"mean_error_ms", 1000.0 * health.pairing->mean_error_s},
+               {"max_error_ms", 1000.0 * health.pairing->max_error_s}};
+  }
+  return {{"state", capture::name_of(health.state)},
+          {"error", health.error.empty() ? json(nullptr) : json(health.error)},
+          {"reconnects", health.reconnects},
+          {"corrupt_frames", health.corrupt_frames},
+          {"pairing", pairing}};
+}
+
+net::Reply Service::create_raw_session(const net::Request& request, const store::NewSession& session) {
+  auto pending = std::make_shared<PendingRaw>();
+  pending->session = session;
+  std::future<store::SessionInfo> started = pending->started.get_future();
+  {
+    const std::lock_guard lock(raw_mutex_);
+    if (pending_raw_ || raw_ || recorder_.recording_id()) {
+      return error(request, http::status::conflict, "a session is already active; stop it first");
+    }
+    pending_raw_ = pending;
+  }
+  if (started.wait_for(kRawStartTimeout) != std::future_status::ready) {
+    const std::lock_guard lock(raw_mutex_);
+    if (pending_raw_ == pending) {
+      pending_raw_.reset();
+      return error(request, http::status::service_unavailable,
+                   "the source delivers no frames (" + std::string(live_.status().state) +
+                       "); a raw recording starts with a frame");
+    }
+  }
+  store::SessionInfo created;
+  try {
+    created = started.get();
+  } catch (const store::SessionConflict& e) {
+    return error(request, http::status::conflict, e.what());
+  } catch (const std::exception& e) {
+    return error(request, http::status::internal_server_error, std::string("raw recording: ") + e.what());
+  }
+  const json body = session_body(created);
+  publish_session_event("started", body);
+  net::Response response = net::json_response(http::status::created, body.dump(), request.version());
+  response.set(http::field::location, body["links"]["self"].get<std::string>());
+  return response;
+}
+
+bool Service::frame_tap(const core::StereoFrame& frame) {
+  const std::lock_guard lock(raw_mutex_);
+  bool reset = false;
+  if (pending_raw_) {
+    const std::shared_ptr<PendingRaw> pending = std::move(pending_raw_);
+    pending_raw_.reset();
+    try {
+      const store::SessionInfo created = recorder_.start(pending->session);
+      try {
+        const capture::SourceInfo& source = live_.source_info();
+        capture::RawRecorderOptions options;
+        options.fps = source.fps;
+        options.eye_size = source.eye_size;
+        options.source = source.description;
+        raw_ = std::make_unique<capture::RawRecorder>(raw_folder(created.id), options);
+        if (calibration_) stereo::save_calibration(*calibration_, raw_folder(created.id) / "calibration.yml");
+      } catch (...) {
+        raw_.reset();
+        recorder_.stop(created.id);
+        throw;
+      }
+      raw_session_id_ = created.id;
+      pending->started.set_value(created);
+      reset = true;  // the session's first frame is processed as a replay's first frame is
+    } catch (...) {
+      pending->started.set_exception(std::current_exception());
+    }
+  }
+  if (raw_) tapped_ = frame;
+  return reset;
+}
+
+void Service::on_frame(const pipeline::LiveFrame& frame) {
+  const std::lock_guard lock(raw_mutex_);
+  if (raw_stopping_) return;
+  recorder_.add(frame.result);
+  if (raw_ && tapped_ && tapped_->index == frame.result->index) raw_->add(*tapped_);
+  tapped_.reset();
+}
+
+std::optional<store::SessionInfo> Service::stop_session_recording(std::int64_t id) {
+  std::unique_ptr<capture::RawRecorder> raw;
+  {
+    const std::lock_guard lock(raw_mutex_);
+    if (raw_ && raw_session_id_ == id) {
+      raw = std::move(raw_);
+      raw_stopping_ = true;  // the session and its recording end at the same frame
+      tapped_.reset();
+    }
+  }
+  const std::optional<store::SessionInfo> stopped = recorder_.stop(id);
+  {
+    const std::lock_guard lock(raw_mutex_);
+    raw_stopping_ = false;
+  }
+  if (raw) {
+    try {
+      const capture::RawRecorderCounters counters = raw->finish();
+      spdlog::info("session {}: raw recording of {} frames ({} dropped) in {}", id, counters.frames_written,
+                   counters.frames_dropped, raw->folder().string());
+    } catch (const std::exception& e) {
+      spdlog::error("session {}: raw recording: {}", id, e.what());
+    }
+  }
+  return stopped;
 }
 
 }  // namespace smc::api

@@ -7,12 +7,19 @@
 
 #include <filesystem>
 #include <functional>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <vector>
 
 #include "api/json_mapping.h"
+#include "capture/raw_recorder.h"
+#include "capture/source_health.h"
 #include "net/hub.h"
 #include "net/router.h"
 #include "pipeline/live_pipeline.h"
+#include "stereo/calibration.h"
 #include "store/session_recorder.h"
 #include "store/session_store.h"
 
@@ -36,6 +43,13 @@ class Service {
 
   // Stops the recording session, if any, and tells the clients (shutdown).
   void stop_recording();
+  // A live camera's connection state, for the status and `source` WebSocket events; null for recordings.
+  // Call before connect().
+  void set_source_health(std::shared_ptr<capture::SourceHealth> health) { health_ = std::move(health); }
+  // The rig's calibration, written into each raw recording (calibration.yml) so that it can be processed.
+  void set_calibration(stereo::StereoCalibration calibration) { calibration_ = std::move(calibration); }
+  // Where session id's raw recording goes (issue 5): DATA/recordings/session-ID.
+  std::filesystem::path raw_folder(std::int64_t id) const;
 
  private:
   net::Reply health(const net::Request& request) const;
@@ -51,6 +65,17 @@ class Service {
   net::Reply openapi(const net::Request& request) const;
 
   nlohmann::json active_session_json() const;
+  // session_json plus raw_recording (the folder, or null).
+  nlohmann::json session_body(const store::SessionInfo& session) const;
+  // Raw recording of sessions (issue 5). A session with record_raw starts on the processing thread at a frame
+  // boundary (frame_tap), so that the session's first frame is the recording's first frame and is processed from
+  // a clean state; its raw frames are the inputs of exactly the results handed to the session recorder.
+  net::Reply create_raw_session(const net::Request& request, const store::NewSession& session);
+  bool frame_tap(const core::StereoFrame& frame);
+  void on_frame(const pipeline::LiveFrame& frame);
+  // Stops session id (and its raw recording); nullopt when no such session.
+  std::optional<store::SessionInfo> stop_session_recording(std::int64_t id);
+  nlohmann::json source_connection_json() const;
   void publish_session_event(std::string_view event, const nlohmann::json& session);
 
   pipeline::LivePipeline& live_;
@@ -62,6 +87,19 @@ class Service {
   const pipeline::SteadyClock::time_point started_ = pipeline::SteadyClock::now();
   std::function<std::size_t()> connections_;
   std::vector<pipeline::Subscription> subscriptions_;
+  std::shared_ptr<capture::SourceHealth> health_;
+  std::optional<stereo::StereoCalibration> calibration_;
+
+  struct PendingRaw {
+    store::NewSession session;
+    std::promise<store::SessionInfo> started;
+  };
+  std::mutex raw_mutex_;  // guards the members below; the processing thread holds it briefly per frame
+  std::shared_ptr<PendingRaw> pending_raw_;
+  std::unique_ptr<capture::RawRecorder> raw_;
+  std::int64_t raw_session_id_ = 0;
+  std::optional<core::StereoFrame> tapped_;  // the frame being processed, while raw_ records
+  bool raw_stopping_ = false;                // a raw session is being stopped: no more frames to the recorder
 };
 
 }  // namespace smc::api

@@ -22,7 +22,7 @@ struct Verb {
 
 std::filesystem::path bundled_recording();
 
-// "auto" -> 0, "1".."5" -> level; throws core::InputError naming --model.
+// "auto" -> 0, "1".."6" (core::kMaxModelLevel) -> level; throws core::InputError naming --model.
 int parse_model_level(const std::string& text);
 
 // The configuration of --config FILE (or defaults) with --model applied.
@@ -31,7 +31,13 @@ pipeline::Config load_config(const std::optional<std::filesystem::path>& config_
 // Writes text to path ("-" = standard output); throws core::InputError naming the file.
 void write_text_file(const std::filesystem::path& path, const std::string& text);
 
-// A CLI11 validator for "auto" or 1..5.
+// A CLI11 validator for "auto" or 1..6.
 CLI::Validator model_level_validator();
+
+// --process-size WxH (issue 7): the size the pipeline works at, the camera's images resampled to it.
+void add_process_size_option(CLI::App* command, std::string& text);
+// Sets config.stereo.process_width/height from "WxH" (nothing when text is empty) and validates; throws
+// core::InputError naming --process-size.
+void apply_process_size(const std::string& text, pipeline::Config& config);
 
 }  // namespace smc::app

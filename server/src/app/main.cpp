@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   const std::vector<smc::app::Verb> verbs = {
       smc::app::add_process_verb(app),   smc::app::add_evaluate_verb(app), smc::app::add_synth_verb(app),
       smc::app::add_disparity_verb(app), smc::app::add_bench_verb(app),    smc::app::add_serve_verb(app),
+      smc::app::add_calibrate_verb(app), smc::app::add_record_verb(app),   smc::app::add_devices_verb(app),
   };
   try {
     app.parse(argc, argv);

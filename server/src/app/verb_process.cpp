@@ -1,4 +1,4 @@
-// `stereomocap process RECORDING [--csv OUT.csv] [--json OUT.json] [--model auto|1..5] [--config FILE]`
+// `stereomocap process RECORDING [--csv OUT.csv] [--json OUT.json] [--model auto|1..6] [--config FILE]`
 #include <iostream>
 
 #include "app/verbs.h"
@@ -12,11 +12,13 @@ namespace {
 struct ProcessArgs {
   std::filesystem::path recording;
   std::optional<std::filesystem::path> csv, json, config;
+  std::string process_size;  // --process-size WxH
   std::string model = "auto";
 };
 
 int run_process(const ProcessArgs& args) {
-  const pipeline::Config config = load_config(args.config, parse_model_level(args.model));
+  pipeline::Config config = load_config(args.config, parse_model_level(args.model));
+  apply_process_size(args.process_size, config);
   pipeline::RunSummary summary(config.metrics.speed_window_frames);
   std::string csv;
   if (args.csv) csv = core::frame_csv_header() + "\n";
@@ -50,8 +52,9 @@ Verb add_process_verb(CLI::App& app) {
   command->add_option("recording", args->recording, "Recording folder (DESIGN section 3)")->required();
   command->add_option("--csv", args->csv, "Write the per-frame CSV here ('-' for standard output)");
   command->add_option("--json", args->json, "Write the JSON summary here ('-' for standard output)");
-  command->add_option("--model", args->model, "Model level: auto or 1..5")->check(model_level_validator());
+  command->add_option("--model", args->model, "Model level: auto or 1..6")->check(model_level_validator());
   command->add_option("--config", args->config, "JSON configuration file")->check(CLI::ExistingFile);
+  add_process_size_option(command, args->process_size);
   return {command, [args] { return run_process(*args); }};
 }
 

@@ -12,6 +12,7 @@
 #include <regex>
 
 #include "api/service.h"
+#include "app/live_source.h"
 #include "app/verbs.h"
 #include "capture/recording_format.h"
 #include "capture/source_spec.h"
@@ -30,7 +31,9 @@ struct ServeArgs {
   std::string source = "recording";
   std::string listen = "127.0.0.1:8080";
   std::optional<std::filesystem::path> data, config;
+  std::string process_size;  // --process-size WxH
   std::optional<std::string> token;
+  CameraFlags camera;
 };
 
 struct Listen {
@@ -62,29 +65,15 @@ struct OpenedSource {
   std::unique_ptr<capture::StereoSource> source;
   stereo::StereoCalibration calibration;
   std::int64_t loop_frames = 0;  // frames per pass of the loop (0: unknown)
+  bool live = false;             // a camera: not paced by timestamps
+  std::shared_ptr<capture::SourceHealth> health;
 };
 
-OpenedSource open_source(const std::string& text) {
-  const capture::SourceSpec spec = capture::parse_source_spec(text, bundled_recording());
-  capture::refuse_unsupported(spec);
-  if (spec.kind == capture::SourceKind::kSynthetic) {
-    synth::SynthOptions options;
-    options.scenario = spec.scenario;
-    auto synthetic = std::make_unique<synth::SyntheticSource>(options, true);
-    stereo::StereoCalibration calibration = synthetic->calibration();
-    const std::int64_t loop_frames = synthetic->frame_count();
-    return {std::move(synthetic), std::move(calibration), loop_frames};
-  }
-  const std::filesystem::path calibration_file = capture::RecordingPaths{spec.recording}.calibration();
-  std::unique_ptr<capture::StereoSource> source = capture::open_recording_source(spec);
-  stereo::StereoCalibration calibration = stereo::load_calibration(calibration_file);
-  const cv::Size eye = source->info().eye_size;
-  if (eye != calibration.image_size) {
-    throw core::InputError(calibration_file.string() + ": image_size " + std::to_string(calibration.image_size.width) +
-                           "x" + std::to_string(calibration.image_size.height) + " does not match the video's " +
-                           std::to_string(eye.width) + "x" + std::to_string(eye.height));
-  }
-  return {std::move(source), std::move(calibration), capture::load_recording_info(spec.recording).frames};
+// Recordings and synthetic scenes loop; a camera needs --calibration and reconnects by itself (issue 5).
+OpenedSource open_source(const std::string& text, const CameraFlags& camera) {
+  CaptureSource opened = open_capture_source(text, camera, {true, true, capture::ColorMode::kGray});
+  return {std::move(opened.source), std::move(*opened.calibration), opened.loop_frames, opened.live,
+          std::move(opened.health)};
 }
 
 nlohmann::json calibration_summary(const stereo::StereoCalibration& calibration) {
@@ -110,8 +99,9 @@ std::string url_of(const net::Server& server, const std::string& listen_address)
 
 int run_serve(const ServeArgs& args) {
   const Listen listen = parse_listen(args.listen);
-  const pipeline::Config config = args.config ? pipeline::load_config_file(*args.config) : pipeline::Config{};
-  OpenedSource opened = open_source(args.source);
+  pipeline::Config config = args.config ? pipeline::load_config_file(*args.config) : pipeline::Config{};
+  apply_process_size(args.process_size, config);
+  OpenedSource opened = open_source(args.source, args.camera);
   const capture::SourceInfo source_info = opened.source->info();
 
   store::SessionStore store(args.data ? *args.data : default_data_folder());
@@ -121,6 +111,7 @@ int run_serve(const ServeArgs& args) {
   store::SessionRecorder recorder(store);
   pipeline::LiveOptions live_options;
   live_options.loop_frames = opened.loop_frames;
+  live_options.real_time = !opened.live;
   pipeline::LivePipeline live(std::move(opened.source), pipeline::frame_pipeline_factory(opened.calibration), config,
                               live_options);
 
@@ -137,6 +128,8 @@ int run_serve(const ServeArgs& args) {
   net::Router router;
   api::Service service(live, store, recorder, hub, {SMC_VERSION, calibration_summary(opened.calibration)},
                        std::filesystem::path(SMC_PROTO_DIR) / "openapi.yaml");
+  service.set_source_health(opened.health);
+  service.set_calibration(opened.calibration);
   service.register_routes(router);
   service.connect();
   net::Server server(options, router, hub);
@@ -173,8 +166,8 @@ Verb add_serve_verb(CLI::App& app) {
   CLI::App* command = app.add_subcommand("serve", "Serve live results to browsers: web app, REST, WebSocket, MJPEG");
   command
       ->add_option("--source", args->source,
-                   "recording[:PATH] (default: the bundled recording), synthetic:SCENARIO, uvc[:VID:PID], "
-                   "v4l2:/dev/videoN")
+                   "recording[:PATH] (default: the bundled recording), synthetic:SCENARIO, uvc[:VID:PID[:SERIAL]], "
+                   "uvc-pair:A,B, v4l2:/dev/videoN")
       ->capture_default_str();
   command->add_option("--listen", args->listen, "ADDR:PORT to listen on (port 0: any free port)")
       ->capture_default_str();
@@ -184,6 +177,8 @@ Verb add_serve_verb(CLI::App& app) {
   command->add_option("--token", args->token,
                       "Access token required on a non-loopback address (default: a random one, printed)");
   command->add_option("--config", args->config, "JSON configuration file")->check(CLI::ExistingFile);
+  add_camera_flags(*command, args->camera, true);  // --size, --fps, --format, --calibration for a camera
+  add_process_size_option(command, args->process_size);
   return {command, [args] { return run_serve(*args); }};
 }
 

@@ -11,5 +11,8 @@ Verb add_synth_verb(CLI::App& app);
 Verb add_disparity_verb(CLI::App& app);
 Verb add_bench_verb(CLI::App& app);
 Verb add_serve_verb(CLI::App& app);
+Verb add_calibrate_verb(CLI::App& app);
+Verb add_record_verb(CLI::App& app);
+Verb add_devices_verb(CLI::App& app);
 
 }  // namespace smc::app

@@ -1,14 +1,59 @@
 #include "capture/recording_source.h"
 
-#include <opencv2/imgcodecs.hpp>
+#include <algorithm>
+
+#include <turbojpeg.h>
 
 #include "core/check.h"
 
 namespace smc::capture {
+namespace {
+
+constexpr std::size_t kPoolSize = 6;  // frames in flight: capture queue, processing, previews
+
+// The scaling denominator (2, 4 or 8) that decodes a frame of `recorded` eye size at `wanted`, else 1.
+int scale_denominator(cv::Size recorded, cv::Size wanted) {
+  if (wanted.area() <= 0 || wanted == recorded) return 1;
+  for (const int denominator : {2, 4, 8}) {
+    // TurboJPEG rounds scaled sizes up: TJSCALED(dimension, 1/denominator).
+    const int width = (2 * recorded.width + denominator - 1) / denominator;
+    const int height = (recorded.height + denominator - 1) / denominator;
+    if (width == 2 * wanted.width && height == wanted.height) return denominator;
+  }
+  return 1;
+}
+
+}  // namespace
+
+RecordingSource::Decompressor::Decompressor() : handle(tjInitDecompress()) {
+  SMC_CHECK(handle != nullptr, "TurboJPEG: " << tjGetErrorStr2(nullptr));
+}
+
+RecordingSource::Decompressor::~Decompressor() { tjDestroy(handle); }
 
 RecordingSource::RecordingSource(const std::filesystem::path& folder, RecordingSourceOptions options)
     : folder_(folder), options_(options), info_(load_recording_info(folder)), timestamps_(load_timestamps(folder)) {
   open_video();
+  scale_denominator_ = scale_denominator(info_.eye_size, options_.decode_size);
+  output_eye_size_ = scale_denominator_ == 1 ? info_.eye_size : options_.decode_size;
+}
+
+cv::Mat& RecordingSource::free_buffer(cv::Size size, int type) {
+  // A buffer is free when only the pool refers to it (every frame cut from it has been released).
+  for (cv::Mat& buffer : pool_) {
+    if (buffer.u != nullptr && buffer.u->refcount == 1 && buffer.size() == size && buffer.type() == type) return buffer;
+  }
+  if (pool_.size() < kPoolSize) return pool_.emplace_back(size, type);
+  for (cv::Mat& buffer : pool_) {
+    if (buffer.u == nullptr || buffer.u->refcount == 1) {
+      buffer.create(size, type);
+      return buffer;
+    }
+  }
+  // All held downstream (a consumer keeps frames): a fresh buffer replaces the oldest slot's reference.
+  pool_.front() = cv::Mat(size, type);
+  std::rotate(pool_.begin(), pool_.begin() + 1, pool_.end());
+  return pool_.back();
 }
 
 void RecordingSource::open_video() {
@@ -57,24 +102,33 @@ bool RecordingSource::next_packet(std::vector<unsigned char>& jpeg, std::int64_t
   return true;
 }
 
-core::StereoFrame RecordingSource::decode(const std::vector<unsigned char>& jpeg, std::int64_t index,
-                                          double time_s) const {
-  const int flags = options_.decode == DecodeMode::kGray ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR;
-  const cv::Mat side_by_side = cv::imdecode(jpeg, flags);
-  if (side_by_side.empty()) {
-    throw core::InputError((folder_ / info_.video).string() + ": frame " + std::to_string(index) +
-                           " is not a decodable JPEG");
+core::StereoFrame RecordingSource::decode(const std::vector<unsigned char>& jpeg, std::int64_t index, double time_s) {
+  const auto fail = [&](const std::string& what) {
+    return core::InputError((folder_ / info_.video).string() + ": frame " + std::to_string(index) + " " + what);
+  };
+  int width = 0, height = 0, subsampling = 0, colourspace = 0;
+  if (tjDecompressHeader3(decompressor_.handle, jpeg.data(), static_cast<unsigned long>(jpeg.size()), &width, &height,
+                          &subsampling, &colourspace) != 0) {
+    throw fail("is not a decodable JPEG");
   }
-  if (side_by_side.cols != 2 * info_.eye_size.width || side_by_side.rows != info_.eye_size.height) {
-    throw core::InputError((folder_ / info_.video).string() + ": frame " + std::to_string(index) +
-                           " has the wrong size");
+  if (width != 2 * info_.eye_size.width || height != info_.eye_size.height) throw fail("has the wrong size");
+  const bool grey = options_.decode == DecodeMode::kGray;
+  const cv::Size size(2 * output_eye_size_.width, output_eye_size_.height);
+  cv::Mat& side_by_side = free_buffer(size, grey ? CV_8UC1 : CV_8UC3);
+  if (tjDecompress2(decompressor_.handle, jpeg.data(), static_cast<unsigned long>(jpeg.size()), side_by_side.data,
+                    size.width, static_cast<int>(side_by_side.step), size.height, grey ? TJPF_GRAY : TJPF_BGR,
+                    0) != 0 &&  // accurate IDCT and fancy upsampling, as OpenCV's imdecode
+      tjGetErrorCode(decompressor_.handle) == TJERR_FATAL) {
+    throw fail("is not a decodable JPEG: " + std::string(tjGetErrorStr2(decompressor_.handle)));
   }
-  const int w = info_.eye_size.width;
+  const int w = output_eye_size_.width;
   core::StereoFrame frame;
   frame.index = index;
   frame.time_s = time_s;
-  frame.left = side_by_side(cv::Rect(0, 0, w, side_by_side.rows));
-  frame.right = side_by_side(cv::Rect(w, 0, w, side_by_side.rows));
+  frame.left = side_by_side(cv::Rect(0, 0, w, size.height));
+  frame.right = side_by_side(cv::Rect(w, 0, w, size.height));
+  // The packet as read, for raw recorders: a replay then decodes exactly these bytes (issue 5).
+  frame.jpeg = std::make_shared<const std::vector<unsigned char>>(jpeg);
   return frame;
 }
 

@@ -1,6 +1,9 @@
 // Plays a recording folder (DESIGN section 3) as a StereoSource: reads the side-by-side MJPEG AVI packet by
-// packet through OpenCV's FFmpeg backend and decodes each JPEG with OpenCV (grey when the pipeline only needs
-// grey, which skips chroma work), splitting it into left and right. Timestamps come from timestamps.csv when
+// packet through OpenCV's FFmpeg backend and decodes each JPEG with TurboJPEG (grey when the pipeline only needs
+// grey, which skips chroma work; at 1/2, 1/4 or 1/8 scale in the DCT when that gives the processing size the
+// caller asked for, issue 7), splitting it into left and right. Decoded images come from a small pool of
+// buffers that are reused once every frame handed out from them has been released, so that steady-state
+// playback does not allocate. Timestamps come from timestamps.csv when
 // present, else frame / fps. Optionally loops (the server's default source). Thread-safety: not thread-safe.
 #pragma once
 
@@ -19,6 +22,9 @@ enum class DecodeMode { kColor, kGray };
 struct RecordingSourceOptions {
   DecodeMode decode = DecodeMode::kColor;
   bool loop = false;  // start again at the end; time keeps increasing across loops
+  // The size one eye is wanted at (0 x 0: as recorded). Honoured when a JPEG scaling factor gives it exactly;
+  // otherwise frames come at the recorded size and the caller resamples them.
+  cv::Size decode_size;
 };
 
 class RecordingSource final : public StereoSource {
@@ -34,12 +40,23 @@ class RecordingSource final : public StereoSource {
   // Reads the next packet's JPEG bytes without decoding (for benchmarks and copying); false at the end.
   bool next_packet(std::vector<unsigned char>& jpeg, std::int64_t& index, double& time_s);
   // Decodes one packet and splits it into the two eyes.
-  core::StereoFrame decode(const std::vector<unsigned char>& jpeg, std::int64_t index, double time_s) const;
+  core::StereoFrame decode(const std::vector<unsigned char>& jpeg, std::int64_t index, double time_s);
+  // The size of one eye as next() delivers it.
+  cv::Size output_eye_size() const { return output_eye_size_; }
   void rewind();
 
  private:
   void open_video();
   double time_of(std::int64_t index) const;
+  cv::Mat& free_buffer(cv::Size size, int type);
+
+  struct Decompressor {
+    Decompressor();
+    ~Decompressor();
+    Decompressor(const Decompressor&) = delete;
+    Decompressor& operator=(const Decompressor&) = delete;
+    void* handle = nullptr;  // tjhandle
+  };
 
   std::filesystem::path folder_;
   RecordingSourceOptions options_;
@@ -48,6 +65,10 @@ class RecordingSource final : public StereoSource {
   cv::VideoCapture capture_;
   cv::Mat packet_;
   std::vector<unsigned char> jpeg_;
+  Decompressor decompressor_;
+  int scale_denominator_ = 1;  // TurboJPEG scaling 1/scale_denominator_
+  cv::Size output_eye_size_;
+  std::vector<cv::Mat> pool_;
   std::int64_t next_index_ = 0;      // index within the current pass of the file
   std::int64_t frames_in_file_ = 0;  // known after the first full pass
   std::int64_t loops_ = 0;

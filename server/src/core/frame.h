@@ -6,6 +6,8 @@
 #include <opencv2/core.hpp>
 
 #include <cstdint>
+#include <memory>
+#include <vector>
 
 namespace smc::core {
 
@@ -14,6 +16,9 @@ struct StereoFrame {
   double time_s = 0.0;     // capture time in seconds from the start of the source
   cv::Mat left;            // BGR or grey, 8 bit, as captured (distorted)
   cv::Mat right;
+  // The side-by-side frame exactly as the source received it when that was a JPEG (recording player, UVC
+  // MJPEG), else null: a raw recording stores these bytes untouched, so its replay decodes the same pixels.
+  std::shared_ptr<const std::vector<unsigned char>> jpeg;
 };
 
 }  // namespace smc::core

@@ -34,6 +34,13 @@ std::vector<std::string> make_columns() {
   for (int i = kJointCount; i < kKeypointCount; ++i) {
     add_keypoint_columns(columns, kKeypointNames[static_cast<std::size_t>(i)]);
   }
+  // Tracking over time (report 2.2.1): filtered kinematics, the frame's quality, and per joint what its cells
+  // hold (J_track) with the measurement before filtering.
+  for (const char* name : {"speed_filtered_mps", "accel_filtered_mps2", "quality"}) columns.emplace_back(name);
+  for (int i = 0; i < kJointCount; ++i) {
+    const std::string name(kKeypointNames[static_cast<std::size_t>(i)]);
+    for (const char* suffix : {"_track", "_mx", "_my", "_mz"}) columns.push_back(name + suffix);
+  }
   return columns;
 }
 
@@ -87,6 +94,33 @@ void write_keypoint(RowWriter& row, const KeypointEstimate& k) {
   row.number(k.confidence, 3);
 }
 
+std::string_view track_name(TrackState state) {
+  switch (state) {
+    case TrackState::kUntracked:
+      return "raw";
+    case TrackState::kFiltered:
+      return "filtered";
+    case TrackState::kPredicted:
+      return "predicted";
+    case TrackState::kRejected:
+      return "rejected";
+  }
+  return "raw";
+}
+
+void write_track(RowWriter& row, const KeypointEstimate& k) {
+  if (!k.found) {
+    row.empty(4);
+    return;
+  }
+  row.text(track_name(k.track));
+  const bool measured = k.has_measured || (k.track == TrackState::kUntracked && k.depth != DepthSource::kNone);
+  const cv::Point3d& m = k.has_measured ? k.measured_m : k.position_m;
+  row.number(m.x, 4, measured);
+  row.number(m.y, 4, measured);
+  row.number(m.z, 4, measured);
+}
+
 void write_axis(RowWriter& row, const PrincipalAxis& axis) {
   row.number(axis.angle_rad * kDegreesPerRadian, 2, axis.valid);
 }
@@ -135,6 +169,10 @@ void write_person(RowWriter& row, const FrameResult& frame, const PersonResult& 
   for (int i = kJointCount; i < kKeypointCount; ++i) {
     write_keypoint(row, person.skeleton.points[static_cast<std::size_t>(i)]);
   }
+  row.number(m.speed_filtered_mps, 4);
+  row.number(m.accel_filtered_mps2, 4);
+  row.number(person.skeleton.quality, 3);
+  for (int i = 0; i < kJointCount; ++i) write_track(row, person.skeleton.points[static_cast<std::size_t>(i)]);
   row.end();
 }
 

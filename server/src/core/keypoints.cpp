@@ -17,12 +17,28 @@ constexpr std::array<Bone, 6> kLevel5Bones = {{{K::kWaist, K::kNeck},
                                                {K::kHipLeft, K::kFootLeft},
                                                {K::kHipRight, K::kFootRight}}};
 
+constexpr std::array<Bone, 12> kLevel6Bones = {{{K::kWaist, K::kNeck},
+                                                {K::kNeck, K::kHead},
+                                                {K::kWaist, K::kHipLeft},
+                                                {K::kWaist, K::kHipRight},
+                                                {K::kHipLeft, K::kKneeLeft},
+                                                {K::kKneeLeft, K::kFootLeft},
+                                                {K::kHipRight, K::kKneeRight},
+                                                {K::kKneeRight, K::kFootRight},
+                                                {K::kNeck, K::kShoulderLeft},
+                                                {K::kNeck, K::kShoulderRight},
+                                                {K::kShoulderLeft, K::kHandLeft},
+                                                {K::kShoulderRight, K::kHandRight}}};
+
 constexpr std::array<K, 3> kLevel1Points = {K::kWaist, K::kAxisTop, K::kAxisBottom};
 constexpr std::array<K, 3> kLevel2Points = {K::kWaist, K::kAxisTop, K::kAxisBottom};
 constexpr std::array<K, 4> kLevel3Points = {K::kHead, K::kNeck, K::kWaist, K::kLowerEnd};
 constexpr std::array<K, 5> kLevel4Points = {K::kHead, K::kNeck, K::kWaist, K::kFootLeft, K::kFootRight};
 constexpr std::array<K, 7> kLevel5Points = {K::kHead,     K::kNeck,     K::kWaist,    K::kHipLeft,
                                             K::kHipRight, K::kFootLeft, K::kFootRight};
+constexpr std::array<K, 13> kLevel6Points = {
+    K::kHead,     K::kNeck,      K::kWaist,        K::kHipLeft,       K::kHipRight, K::kKneeLeft, K::kKneeRight,
+    K::kFootLeft, K::kFootRight, K::kShoulderLeft, K::kShoulderRight, K::kHandLeft, K::kHandRight};
 
 }  // namespace
 
@@ -72,6 +88,8 @@ std::span<const Bone> bones_of_level(int model_level) {
       return kLevel4Bones;
     case 5:
       return kLevel5Bones;
+    case 6:
+      return kLevel6Bones;
     default:
       return {};
   }
@@ -89,6 +107,8 @@ std::span<const Keypoint> keypoints_of_level(int model_level) {
       return kLevel4Points;
     case 5:
       return kLevel5Points;
+    case 6:
+      return kLevel6Points;
     default:
       return {};
   }

@@ -1,6 +1,7 @@
 // The named body joints of the product (DESIGN section 3, fixed names) and the extra key points that the
 // report's simpler model levels use as bone ends (report 3.4, model levels 1-3), with the bones of each
-// model level. Thread-safety: constant data, safe from any thread.
+// model level: 1-5 as the report, 6 adds knees, shoulders and hands to level 5 (report chapter 6, future
+// work). Thread-safety: constant data, safe from any thread.
 #pragma once
 
 #include <array>
@@ -34,7 +35,8 @@ enum class Keypoint : std::uint8_t {
 
 inline constexpr int kJointCount = 13;
 inline constexpr int kKeypointCount = 16;
-inline constexpr int kMaxModelLevel = 5;
+inline constexpr int kMaxModelLevel = 6;
+inline constexpr int kReportModelLevel = 5;  // the report's full model (figure 3.9)
 
 inline constexpr std::array<std::string_view, kKeypointCount> kKeypointNames = {
     "head",       "neck",      "waist",       "hip_left",      "hip_right",      "knee_left",
@@ -54,7 +56,8 @@ struct Bone {
   Keypoint to;
 };
 
-// Bones drawn for each model level 1..5 (report 3.4, figures 3.5-3.9). Level 0 (no person) has none.
+// Bones drawn for each model level 1..6 (report 3.4, figures 3.5-3.9; level 6: each leg hip-knee-foot, each
+// arm neck-shoulder-hand). Level 0 (no person) has none.
 std::span<const Bone> bones_of_level(int model_level);
 
 // Joints estimated at each model level (the CSV leaves the others empty).

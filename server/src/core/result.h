@@ -26,16 +26,32 @@ enum class DepthSource : std::uint8_t {
   kBodyDepth,   // no disparity near it: the person's depth at the centre of mass was used
 };
 
+// What a key point's position holds once tracking over time (report 2.2.1, pose/joint_tracker.h) has run.
+enum class TrackState : std::uint8_t {
+  kUntracked,  // no tracking: position_m is the measurement
+  kFiltered,   // the measurement was accepted: position_m is the filtered value, measured_m the measurement
+  kPredicted,  // nothing was measured (occluded): position_m and pixel are the track's prediction
+  kRejected,   // the measurement failed the innovation gate (an outlier): position_m is the prediction
+};
+
 struct KeypointEstimate {
   bool found = false;
   cv::Point2d pixel;       // rectified left image, pixels
   cv::Point3d position_m;  // rectified left camera frame, metres; meaningful when depth != kNone
   DepthSource depth = DepthSource::kNone;
   double confidence = 0.0;  // 0..1
+  TrackState track = TrackState::kUntracked;
+  bool has_measured = false;  // measured_m holds this frame's measurement (its 3D before filtering)
+  cv::Point3d measured_m;
+  cv::Point2d measured_pixel;
+  cv::Point3d velocity_mps;  // the track's velocity; meaningful when track != kUntracked
 };
 
 struct Skeleton {
   int model_level = 0;  // 0: no model; 1..5 as report 3.4
+  // Quality of the frame's data for model building, 0..1 (report chapter 6; pose/frame_quality.h); NaN when
+  // not measured. `auto` lowers the model level when it is poor.
+  double quality = kNaN;
   std::array<KeypointEstimate, kKeypointCount> points{};
 
   KeypointEstimate& operator[](Keypoint k) { return points[static_cast<std::size_t>(index_of(k))]; }
@@ -70,6 +86,10 @@ struct Metrics {
   double speed_mps = kNaN;       // eq. 3.11-3.14 over the speed window, per second from the timestamps
   double accel_mps2 = kNaN;      // eq. 3.15, per second
   double cyclic_area_px = kNaN;  // eq. 3.10: silhouette area below the centre of mass
+  // The same from the tracked (Kalman-filtered) centre of mass: speed is the filtered velocity's magnitude,
+  // acceleration eq. 3.15 over the filtered speeds. NaN without a track.
+  double speed_filtered_mps = kNaN;
+  double accel_filtered_mps2 = kNaN;
   PrincipalAxis axis_whole, axis_upper, axis_lower;
   RegionBoxes box_whole, box_upper, box_lower;
   Box3d box_3d;

@@ -1,7 +1,9 @@
 #include "eval/evaluator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <sstream>
 
 #include "core/check.h"
@@ -11,8 +13,6 @@ namespace smc::eval {
 namespace {
 
 using core::Keypoint;
-
-constexpr double kOutlierPx = 20.0;
 
 struct Pair {
   Keypoint left, right;
@@ -32,10 +32,21 @@ double pixel_distance(const core::KeypointEstimate& estimate, const capture::Gro
   return cv::norm(estimate.pixel - truth.pixel);
 }
 
-void add_match(JointAccuracy& accuracy, const core::KeypointEstimate& estimate,
-               const capture::GroundTruthJoint& truth) {
+// The person's height in the image: the ground-truth distance from the head centre to the midpoint of the feet
+// over kHeadToFeetFraction; 0 when a joint lies behind the camera.
+double person_height_px(const capture::GroundTruthRow& row) {
+  const capture::GroundTruthJoint& head = truth_of(row, Keypoint::kHead);
+  const capture::GroundTruthJoint& left = truth_of(row, Keypoint::kFootLeft);
+  const capture::GroundTruthJoint& right = truth_of(row, Keypoint::kFootRight);
+  if (head.position_m.z <= 0 || left.position_m.z <= 0 || right.position_m.z <= 0) return 0.0;
+  return cv::norm(head.pixel - 0.5 * (left.pixel + right.pixel)) / kHeadToFeetFraction;
+}
+
+void add_match(JointAccuracy& accuracy, const core::KeypointEstimate& estimate, const capture::GroundTruthJoint& truth,
+               double height_px) {
   const double error_px = pixel_distance(estimate, truth);
   accuracy.pixel_error.add(error_px);
+  if (height_px > 0) accuracy.normalised_error.add(error_px / height_px);
   if (error_px > kOutlierPx) ++accuracy.over_20px;
   if (estimate.depth != core::DepthSource::kNone) {
     accuracy.position_error.add(1000.0 * cv::norm(estimate.position_m - truth.position_m));
@@ -46,20 +57,29 @@ bool inside(const cv::Point2d& pixel, cv::Size size) {
   return pixel.x >= 0 && pixel.y >= 0 && pixel.x < size.width && pixel.y < size.height;
 }
 
-void score_joint(JointAccuracy& accuracy, const core::KeypointEstimate* estimate,
-                 const capture::GroundTruthJoint& truth, cv::Size image_size) {
+// What the scoring of one frame needs besides the joints.
+struct FrameContext {
+  cv::Size image_size;
+  double height_px = 0;  // person_height_px of the frame's truth
+};
+
+// True when the joint was emitted and scored more than kOutlierPx off.
+bool score_joint(JointAccuracy& accuracy, const core::KeypointEstimate* estimate,
+                 const capture::GroundTruthJoint& truth, const FrameContext& frame) {
   const bool emitted = estimate != nullptr && estimate->found;
   if (truth.visible) {
     ++accuracy.visible;
     if (emitted) ++accuracy.detected;
   }
-  if (emitted && inside(truth.pixel, image_size)) add_match(accuracy, *estimate, truth);
+  if (!emitted || !inside(truth.pixel, frame.image_size)) return false;
+  add_match(accuracy, *estimate, truth, frame.height_px);
+  return pixel_distance(*estimate, truth) > kOutlierPx;
 }
 
 // Left/right ignored (report Table 4.1 rows marked *): each visible true joint of the pair is matched to the
 // emitted joint of the pair that fits best, one to one when both are there.
 void score_pair_ignoring_sides(EvaluationReport& report, const Pair& pair, const core::Skeleton* skeleton,
-                               const capture::GroundTruthRow& row, cv::Size image_size) {
+                               const capture::GroundTruthRow& row, const FrameContext& frame) {
   const capture::GroundTruthJoint& true_left = truth_of(row, pair.left);
   const capture::GroundTruthJoint& true_right = truth_of(row, pair.right);
   const core::KeypointEstimate* a =
@@ -79,18 +99,20 @@ void score_pair_ignoring_sides(EvaluationReport& report, const Pair& pair, const
     for_right = a;
   }
   JointAccuracy& any = report.any_side[pair.any_name];
-  score_joint(report.joints[pair.first_name], for_left, true_left, image_size);
-  score_joint(report.joints[pair.second_name], for_right, true_right, image_size);
-  score_joint(any, for_left, true_left, image_size);
-  score_joint(any, for_right, true_right, image_size);
+  score_joint(report.joints[pair.first_name], for_left, true_left, frame);
+  score_joint(report.joints[pair.second_name], for_right, true_right, frame);
+  score_joint(any, for_left, true_left, frame);
+  score_joint(any, for_right, true_right, frame);
 }
 
-void score_swap(EvaluationReport& report, const core::Skeleton& skeleton, const capture::GroundTruthRow& row) {
+void score_swap(EvaluationReport& report, const core::Skeleton& skeleton, const capture::GroundTruthRow& row,
+                cv::Size image_size) {
   const auto& left = skeleton[Keypoint::kFootLeft];
   const auto& right = skeleton[Keypoint::kFootRight];
   const auto& true_left = truth_of(row, Keypoint::kFootLeft);
   const auto& true_right = truth_of(row, Keypoint::kFootRight);
   if (!left.found || !right.found) return;
+  if (!inside(true_left.pixel, image_size) || !inside(true_right.pixel, image_size)) return;
   ++report.left_right_frames;
   const double straight = pixel_distance(left, true_left) + pixel_distance(right, true_right);
   const double swapped = pixel_distance(left, true_right) + pixel_distance(right, true_left);
@@ -101,18 +123,35 @@ nlohmann::json accuracy_json(const JointAccuracy& a) {
   // A joint never visible (the far hip in a side view) has no detection rate: null, not 0.
   nlohmann::json j = {{"visible", a.visible},
                       {"detected", a.visible > 0 ? nlohmann::json(a.detection_rate()) : nlohmann::json(nullptr)},
-                      {"frames_over_20px", a.over_20px}};
+                      {"frames_over_20px", a.over_20px},
+                      {"frames_scored", a.pixel_error.count()}};
+  const nlohmann::json none(nullptr);
   if (a.pixel_error.count() > 0) {
     j["mean_px"] = a.pixel_error.mean();
     j["min_px"] = a.pixel_error.min();
     j["max_px"] = a.pixel_error.max();
     j["std_px"] = a.pixel_error.stddev();
+    j["fraction_over_20px"] = a.over_20px_rate();
   } else {
-    j["mean_px"] = nullptr;
+    j["mean_px"] = none;
+    j["fraction_over_20px"] = none;
   }
-  j["mean_mm"] = a.position_error.count() > 0 ? nlohmann::json(a.position_error.mean()) : nlohmann::json(nullptr);
+  j["mean_norm"] = a.normalised_error.count() > 0 ? nlohmann::json(a.normalised_error.mean()) : none;
+  j["mean_mm"] = a.position_error.count() > 0 ? nlohmann::json(a.position_error.mean()) : none;
   return j;
 }
+
+// Both sides of a joint pooled (left and right as labelled).
+JointAccuracy pooled(const EvaluationReport& report, std::initializer_list<const char*> names) {
+  JointAccuracy all;
+  for (const char* name : names) {
+    if (const auto found = report.joints.find(name); found != report.joints.end()) all.merge(found->second);
+    if (const auto found = report.any_side.find(name); found != report.any_side.end()) all.merge(found->second);
+  }
+  return all;
+}
+
+std::string merged_text(const std::string& a, const std::string& b) { return a == b ? a : "mixed"; }
 
 }  // namespace
 
@@ -126,6 +165,40 @@ void ErrorStats::add(double value) {
   ++count_;
   sum_ += value;
   sum_squares_ += value * value;
+}
+
+void ErrorStats::merge(const ErrorStats& other) {
+  if (other.count_ == 0) return;
+  min_ = count_ > 0 ? std::min(min_, other.min_) : other.min_;
+  max_ = count_ > 0 ? std::max(max_, other.max_) : other.max_;
+  count_ += other.count_;
+  sum_ += other.sum_;
+  sum_squares_ += other.sum_squares_;
+}
+
+void JointAccuracy::merge(const JointAccuracy& other) {
+  pixel_error.merge(other.pixel_error);
+  normalised_error.merge(other.normalised_error);
+  position_error.merge(other.position_error);
+  visible += other.visible;
+  detected += other.detected;
+  over_20px += other.over_20px;
+}
+
+void EvaluationReport::merge(const EvaluationReport& other) {
+  recording = merged_text(recording, other.recording);
+  source = merged_text(source, other.source);
+  scenario = merged_text(scenario, other.scenario);
+  recordings += other.recordings;
+  frames += other.frames;
+  frames_with_person += other.frames_with_person;
+  for (const auto& [name, accuracy] : other.joints) joints[name].merge(accuracy);
+  for (const auto& [name, accuracy] : other.any_side) any_side[name].merge(accuracy);
+  left_right_frames += other.left_right_frames;
+  left_right_swaps += other.left_right_swaps;
+  frames_with_outlier += other.frames_with_outlier;
+  speed_error_mps.merge(other.speed_error_mps);
+  speed_filtered_error_mps.merge(other.speed_filtered_error_mps);
 }
 
 double ErrorStats::stddev() const {
@@ -151,22 +224,29 @@ EvaluationReport score(const std::vector<core::FrameResult>& results, const std:
     const core::PersonResult* person = result.people.empty() ? nullptr : &result.people.front();
     if (person != nullptr) ++report.frames_with_person;
     const core::Skeleton* skeleton = person != nullptr ? &person->skeleton : nullptr;
+    const FrameContext frame{image_size, person_height_px(row)};
+    bool outlier = false;
     for (int i = 0; i < core::kJointCount; ++i) {
       const auto k = static_cast<Keypoint>(i);
-      score_joint(report.joints[std::string(core::name_of(k))], skeleton != nullptr ? &(*skeleton)[k] : nullptr,
-                  truth_of(row, k), image_size);
+      outlier |= score_joint(report.joints[std::string(core::name_of(k))],
+                             skeleton != nullptr ? &(*skeleton)[k] : nullptr, truth_of(row, k), frame);
     }
-    for (const Pair& pair : kPairs) score_pair_ignoring_sides(report, pair, skeleton, row, image_size);
-    if (skeleton != nullptr) score_swap(report, *skeleton, row);
+    if (outlier) ++report.frames_with_outlier;
+    for (const Pair& pair : kPairs) score_pair_ignoring_sides(report, pair, skeleton, row, frame);
+    if (skeleton != nullptr) score_swap(report, *skeleton, row, image_size);
     // Ground-truth speed of the waist over the same window as eq. 3.11-3.14.
     const auto earlier = truth_by_frame.find(result.index - speed_window_frames);
-    if (person != nullptr && std::isfinite(person->metrics.speed_mps) && earlier != truth_by_frame.end()) {
+    if (person != nullptr && earlier != truth_by_frame.end()) {
       const capture::GroundTruthRow& then = *earlier->second;
       const double dt = row.time_s - then.time_s;
       if (dt > 0) {
         const double true_speed =
             cv::norm(truth_of(row, Keypoint::kWaist).position_m - truth_of(then, Keypoint::kWaist).position_m) / dt;
-        report.speed_error_mps.add(std::abs(person->metrics.speed_mps - true_speed));
+        const core::Metrics& m = person->metrics;
+        if (std::isfinite(m.speed_mps)) report.speed_error_mps.add(std::abs(m.speed_mps - true_speed));
+        if (std::isfinite(m.speed_filtered_mps)) {
+          report.speed_filtered_error_mps.add(std::abs(m.speed_filtered_mps - true_speed));
+        }
       }
     }
   }
@@ -180,31 +260,115 @@ EvaluationReport evaluate_recording(const std::filesystem::path& recording, cons
   pipeline::process_recording(
       recording, config, {},
       [&](const core::FrameResult& frame, const pipeline::FramePipeline&, double) { results.push_back(frame); });
-  const cv::Size image_size = capture::load_recording_info(recording).eye_size;
-  return score(results, truth, image_size, config.metrics.speed_window_frames);
+  const capture::RecordingInfo info = capture::load_recording_info(recording);
+  EvaluationReport report = score(results, truth, info.eye_size, config.metrics.speed_window_frames);
+  report.recording = recording.string();
+  report.source = info.source;
+  report.scenario = scenario_of(info, recording);
+  return report;
+}
+
+std::string scenario_of(const capture::RecordingInfo& info, const std::filesystem::path& folder) {
+  std::istringstream words(info.source);
+  std::string tool, scenario;
+  if (words >> tool >> scenario && tool == "synth") return scenario;
+  const std::filesystem::path name = folder.filename().empty() ? folder.parent_path().filename() : folder.filename();
+  return name.string();
+}
+
+std::vector<EvaluationReport> pool_by_scenario(const std::vector<EvaluationReport>& reports) {
+  std::vector<EvaluationReport> pools;
+  for (const EvaluationReport& report : reports) {
+    const auto found = std::find_if(pools.begin(), pools.end(),
+                                    [&report](const EvaluationReport& p) { return p.scenario == report.scenario; });
+    if (found == pools.end()) {
+      pools.push_back(report);
+    } else {
+      found->merge(report);
+    }
+  }
+  return pools;
+}
+
+std::string summary_table(const std::vector<EvaluationReport>& reports) {
+  std::ostringstream out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-16s %3s %5s %6s %6s %6s %6s %6s %6s %6s %6s %6s %5s %5s %6s %6s %6s %6s\n",
+                "scenario", "rec", "frames", "head", "neck", "waist", "hip*", "foot*", "foot", "knee", "should", "hand",
+                "mm", "mmft", "swap%", "det%", ">20%", "fr>20%");
+  out << line;
+  const auto px = [](const JointAccuracy& a) { return a.pixel_error.count() > 0 ? a.pixel_error.mean() : core::kNaN; };
+  for (const EvaluationReport& r : reports) {
+    const auto joint = [&r](const char* name) { return pooled(r, {name}); };
+    double mm_core = 0;
+    for (const char* name : {"head", "neck", "waist", "hip_any"})
+      mm_core = std::max(mm_core, joint(name).position_error.mean());
+    double min_detected = 1.0, max_outliers = 0.0;
+    for (int i = 0; i < core::kJointCount; ++i) {
+      const JointAccuracy& a = r.joints.at(std::string(core::kKeypointNames[static_cast<std::size_t>(i)]));
+      if (a.visible > 0) min_detected = std::min(min_detected, a.detection_rate());
+      max_outliers = std::max(max_outliers, a.over_20px_rate());
+    }
+    std::snprintf(line, sizeof line,
+                  "%-16s %3lld %5lld %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f %5.0f %5.0f %6.1f %6.1f "
+                  "%6.1f %6.1f\n",
+                  r.scenario.c_str(), static_cast<long long>(r.recordings), static_cast<long long>(r.frames),
+                  px(joint("head")), px(joint("neck")), px(joint("waist")), px(joint("hip_any")), px(joint("foot_any")),
+                  px(pooled(r, {"foot_left", "foot_right"})), px(pooled(r, {"knee_left", "knee_right"})),
+                  px(pooled(r, {"shoulder_left", "shoulder_right"})), px(pooled(r, {"hand_left", "hand_right"})),
+                  mm_core, joint("foot_any").position_error.mean(), 100.0 * r.left_right_swap_rate(),
+                  100.0 * min_detected, 100.0 * max_outliers, 100.0 * r.outlier_frame_rate());
+    out << line;
+  }
+  out << "(mean pixel errors; * left/right ignored; foot, knee, should(er), hand: both sides as labelled; mm: largest "
+         "mean 3D error of head, neck, waist, hips*; mmft: feet*; det%: lowest detection rate of the 13 joints; "
+         ">20%: largest fraction of a joint's frames more than 20 px off; fr>20%: frames with any joint so)\n";
+  return out.str();
 }
 
 nlohmann::json EvaluationReport::to_json() const {
   nlohmann::json joints_json = nlohmann::json::object();
   for (const auto& [name, accuracy] : joints) joints_json[name] = accuracy_json(accuracy);
   for (const auto& [name, accuracy] : any_side) joints_json[name] = accuracy_json(accuracy);
-  return {{"frames", frames},
+  return {{"recording", recording},
+          {"source", source},
+          {"scenario", scenario},
+          {"recordings", recordings},
+          {"frames", frames},
           {"frames_with_person", frames_with_person},
           {"joints", joints_json},
           {"left_right_swap_rate", left_right_swap_rate()},
-          {"speed", {{"mean_abs_error_mps", speed_error_mps.mean()}, {"frames", speed_error_mps.count()}}}};
+          {"left_right_frames", left_right_frames},
+          {"left_right_swaps", left_right_swaps},
+          {"frames_with_joint_over_20px", frames_with_outlier},
+          {"fraction_frames_with_joint_over_20px", outlier_frame_rate()},
+          {"speed",
+           {{"mean_abs_error_mps", speed_error_mps.mean()},
+            {"frames", speed_error_mps.count()},
+            {"filtered_mean_abs_error_mps", speed_filtered_error_mps.count() > 0
+                                                ? nlohmann::json(speed_filtered_error_mps.mean())
+                                                : nlohmann::json(nullptr)},
+            {"filtered_frames", speed_filtered_error_mps.count()}}}};
 }
 
 std::string EvaluationReport::to_table() const {
   std::ostringstream out;
-  char line[160];
-  std::snprintf(line, sizeof line, "%-16s %9s %9s %9s %9s %9s %9s\n", "Significant point", "Average", "Min.", "Max.",
-                "Std. dev.", "3D mm", "Detected");
+  char line[200];
+  if (!scenario.empty()) {
+    out << "Scenario " << scenario;
+    if (!source.empty()) out << " (" << source << ")";
+    if (recordings > 1) out << ", " << recordings << " recordings pooled";
+    if (!recording.empty() && recordings == 1) out << ": " << recording;
+    out << "\n";
+  }
+  std::snprintf(line, sizeof line, "%-16s %9s %9s %9s %9s %9s %9s %9s %9s\n", "Significant point", "Average", "Min.",
+                "Max.", "Std. dev.", "% height", "3D mm", ">20 px", "Detected");
   out << line;
   const auto row = [&](const std::string& label, const JointAccuracy& a) {
     if (a.visible == 0 && a.pixel_error.count() == 0) return;
-    std::snprintf(line, sizeof line, "%-16s %9.2f %9.2f %9.2f %9.2f %9.0f", label.c_str(), a.pixel_error.mean(),
-                  a.pixel_error.min(), a.pixel_error.max(), a.pixel_error.stddev(), a.position_error.mean());
+    std::snprintf(line, sizeof line, "%-16s %9.2f %9.2f %9.2f %9.2f %9.2f %9.0f %9lld", label.c_str(),
+                  a.pixel_error.mean(), a.pixel_error.min(), a.pixel_error.max(), a.pixel_error.stddev(),
+                  100.0 * a.normalised_error.mean(), a.position_error.mean(), static_cast<long long>(a.over_20px));
     out << line;
     if (a.visible > 0) {
       std::snprintf(line, sizeof line, " %8.1f%%\n", 100.0 * a.detection_rate());
@@ -225,12 +389,14 @@ std::string EvaluationReport::to_table() const {
   for (const char* name : {"knee_left", "knee_right", "shoulder_left", "shoulder_right", "hand_left", "hand_right"}) {
     if (joints.at(name).detected > 0) row(name, joints.at(name));
   }
-  out << "(pixel errors in the rectified left image; * ignoring whether left and right are told apart)\n";
+  out << "(pixel errors in the rectified left image; * ignoring whether left and right are told apart; % height: "
+         "error over the person's height in the image)\n";
   std::snprintf(line, sizeof line,
-                "frames %lld, with a person %lld; left/right swapped in %.1f %% of %lld frames; "
-                "speed error %.3f m/s\n",
+                "frames %lld, with a person %lld; left/right feet swapped in %.1f %% of %lld frames; a joint more "
+                "than 20 px off in %.1f %% of frames; speed error %.3f m/s (filtered %.3f m/s)\n",
                 static_cast<long long>(frames), static_cast<long long>(frames_with_person),
-                100.0 * left_right_swap_rate(), static_cast<long long>(left_right_frames), speed_error_mps.mean());
+                100.0 * left_right_swap_rate(), static_cast<long long>(left_right_frames), 100.0 * outlier_frame_rate(),
+                speed_error_mps.mean(), speed_filtered_error_mps.mean());
   out << line;
   return out.str();
 }

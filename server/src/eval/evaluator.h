@@ -1,9 +1,11 @@
 // Accuracy of the pipeline against a recording's ground truth (`stereomocap evaluate`), in the layout of the
-// report's Table 4.1: per joint the mean, min, max and standard deviation of the pixel error, plus the mean
-// 3D error, the detection rate where the joint is visible, and the rows that ignore left/right for hips and
-// feet (the report's "Hip 1*, Hip 2*, Foot 1*, Foot 2*"); the left/right swap rate; and the error of the
-// centre-of-mass speed against the ground-truth waist speed over the same window.
-// Thread-safety: stateless functions.
+// report's Table 4.1: per joint the mean, min, max and standard deviation of the pixel error, the error as a
+// fraction of the person's height in the image, the mean 3D error in millimetres, the detection rate where the
+// joint is visible, and the frames where it was emitted more than 20 px off; the rows that ignore left/right for
+// hips and feet (the report's "Hip 1*, Hip 2*, Foot 1*, Foot 2*"); the left/right swap rate of the feet; and the
+// error of the centre-of-mass speed against the ground-truth waist speed over the same window. Reports of
+// several recordings merge (pooled statistics), so one table per scenario can be made from several seeds.
+// Thread-safety: stateless functions; an EvaluationReport is a value.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -20,9 +22,15 @@
 
 namespace smc::eval {
 
+inline constexpr double kOutlierPx = 20.0;  // an emitted joint farther than this from the truth is an outlier
+// The head centre lies at 0.935 and the feet (midpoint of ankle and toe) at about 0.035 of the body height:
+// the person's height in the image is the head-to-feet distance over this fraction.
+inline constexpr double kHeadToFeetFraction = 0.9;
+
 class ErrorStats {
  public:
   void add(double value);
+  void merge(const ErrorStats& other);
   std::int64_t count() const { return count_; }
   double mean() const { return count_ > 0 ? sum_ / count_ : 0.0; }
   double min() const { return count_ > 0 ? min_ : 0.0; }
@@ -38,29 +46,58 @@ class ErrorStats {
 // annotators marked every significant point, a hip behind the body included); the detection rate counts the
 // frames where the joint is visible.
 struct JointAccuracy {
-  ErrorStats pixel_error;      // px, over frames where the joint is inside the image and was emitted
-  ErrorStats position_error;   // mm, same frames when the emitted joint has depth
-  std::int64_t visible = 0;    // frames where the ground truth marks it visible
-  std::int64_t detected = 0;   // of those, frames where the pipeline emitted it
-  std::int64_t over_20px = 0;  // emitted with an error above 20 px
+  ErrorStats pixel_error;       // px, over frames where the joint is inside the image and was emitted
+  ErrorStats normalised_error;  // the same errors divided by the person's height in the image (px / px)
+  ErrorStats position_error;    // mm, same frames when the emitted joint has depth
+  std::int64_t visible = 0;     // frames where the ground truth marks it visible
+  std::int64_t detected = 0;    // of those, frames where the pipeline emitted it
+  std::int64_t over_20px = 0;   // emitted with an error above kOutlierPx
   double detection_rate() const { return visible > 0 ? static_cast<double>(detected) / visible : 0.0; }
+  // Of the frames where the error was measured, the fraction above kOutlierPx.
+  double over_20px_rate() const {
+    return pixel_error.count() > 0 ? static_cast<double>(over_20px) / pixel_error.count() : 0.0;
+  }
+  void merge(const JointAccuracy& other);
 };
 
 struct EvaluationReport {
+  std::string recording;        // folder, when scored from a recording
+  std::string source;           // recording.json "source" ("synth walk-left-right seed 1")
+  std::string scenario;         // the synth scenario of the source, else the folder's name
+  std::int64_t recordings = 1;  // how many recordings were merged into this report
   std::int64_t frames = 0;
   std::int64_t frames_with_person = 0;
   std::map<std::string, JointAccuracy> joints;    // joint names, plus hip_1, hip_2, foot_1, foot_2 (left/right ignored)
   std::map<std::string, JointAccuracy> any_side;  // hip_any, foot_any: both sides pooled, left/right ignored
-  std::int64_t left_right_frames = 0;             // frames where both feet were emitted
-  std::int64_t left_right_swaps = 0;              // of those, frames where the swapped labels fit the truth better
-  ErrorStats speed_error_mps;                     // |speed - ground-truth speed|
+  // Swap rate of the feet: over the frames where both feet were emitted and both true feet lie in the image,
+  // the fraction where the labelled feet lie closer (sum of pixel distances) to the swapped truth.
+  std::int64_t left_right_frames = 0;
+  std::int64_t left_right_swaps = 0;
+  // Frames where at least one emitted joint (of the 13 named ones, as labelled) lay more than kOutlierPx off.
+  std::int64_t frames_with_outlier = 0;
+  ErrorStats speed_error_mps;           // |speed - ground-truth speed|
+  ErrorStats speed_filtered_error_mps;  // |filtered (tracked) speed - ground-truth speed|
 
   double left_right_swap_rate() const {
     return left_right_frames > 0 ? static_cast<double>(left_right_swaps) / left_right_frames : 0.0;
   }
+  double outlier_frame_rate() const {
+    return frames_with_person > 0 ? static_cast<double>(frames_with_outlier) / frames_with_person : 0.0;
+  }
+  // Pools another report's frames into this one (scenario and source kept when they agree, else "mixed").
+  void merge(const EvaluationReport& other);
   nlohmann::json to_json() const;
   std::string to_table() const;
 };
+
+// One row per report: mean pixel errors of every joint group, swap rate, lowest detection rate, outliers.
+std::string summary_table(const std::vector<EvaluationReport>& reports);
+
+// The reports pooled by scenario, in the order the scenarios first appear.
+std::vector<EvaluationReport> pool_by_scenario(const std::vector<EvaluationReport>& reports);
+
+// The scenario a recording shows: the second word of a "synth SCENARIO seed N" source, else the folder name.
+std::string scenario_of(const capture::RecordingInfo& info, const std::filesystem::path& folder);
 
 // Scores pipeline results (one per frame, in order) against ground-truth rows of person 0.
 // image_size: of the rectified left image, to tell joints inside the image from those outside.

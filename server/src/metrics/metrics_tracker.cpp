@@ -6,12 +6,17 @@
 namespace smc::metrics {
 
 MetricsTracker::MetricsTracker(const MetricsOptions& options)
-    : options_(options), kinematics_(options.speed_window_frames, options.max_gap_s) {
+    : options_(options),
+      kinematics_(options.speed_window_frames, options.max_gap_s),
+      filtered_kinematics_(options.speed_window_frames, options.max_gap_s) {
   const std::vector<std::string> errors = options.validate();
   SMC_CHECK(errors.empty(), errors.front());
 }
 
-void MetricsTracker::reset() { kinematics_.reset(); }
+void MetricsTracker::reset() {
+  kinematics_.reset();
+  filtered_kinematics_.reset();
+}
 
 core::Metrics MetricsTracker::update(const segment::Silhouette& person, const core::Skeleton& skeleton,
                                      stereo::DepthLookup& depth, double time_s) {
@@ -38,9 +43,17 @@ core::Metrics MetricsTracker::update(const segment::Silhouette& person, const co
   if (waist.found && waist.depth != core::DepthSource::kNone) {
     m.has_com = true;
     m.com_m = waist.position_m;
-    const Kinematics k = kinematics_.update(m.com_m, time_s);
-    m.speed_mps = k.speed_mps;
-    m.accel_mps2 = k.accel_mps2;
+    // Raw: the report's formulas on this frame's measurement (the filtered value when tracking replaced it).
+    if (waist.track == core::TrackState::kUntracked || waist.has_measured) {
+      const Kinematics k = kinematics_.update(waist.has_measured ? waist.measured_m : waist.position_m, time_s);
+      m.speed_mps = k.speed_mps;
+      m.accel_mps2 = k.accel_mps2;
+    }
+    if (waist.track != core::TrackState::kUntracked) {
+      const Kinematics k = filtered_kinematics_.update(waist.position_m, time_s);
+      m.speed_filtered_mps = k.speed_mps;
+      m.accel_filtered_mps2 = k.accel_mps2;
+    }
   }
   return m;
 }

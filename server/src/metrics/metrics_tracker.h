@@ -1,6 +1,8 @@
 // Performance measurements of report 3.5 for one person: principal axes of the whole, upper and lower
 // body, axis-aligned and principal-axis-aligned 2D boxes of each, a 3D box, cyclic motion (eq. 3.10),
-// speed over a 5-frame window (eq. 3.11-3.14, in m/s from the timestamps) and acceleration (eq. 3.15, m/s^2).
+// speed over a 5-frame window (eq. 3.11-3.14, in m/s from the timestamps) and acceleration (eq. 3.15, m/s^2),
+// both raw (from the measured centre of mass, as the report) and filtered (the same formulas over the tracked,
+// Kalman-filtered centre of mass of pose/joint_tracker.h, when tracking runs).
 // Thread-safety: not thread-safe (keeps the centre-of-mass history).
 #pragma once
 
@@ -34,6 +36,7 @@ class MetricsTracker {
  private:
   MetricsOptions options_;
   SpeedEstimator kinematics_;
+  SpeedEstimator filtered_kinematics_;
   Box3dEstimator box_3d_;
 };
 

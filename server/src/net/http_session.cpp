@@ -103,6 +103,16 @@ void HttpSession::handle(Request request) {
     return send(std::move(response));
   }
   if (!context_.access.allows(request, *target)) {
+    // The web app's page still loads (as a 401) and asks for the token; data stays behind it.
+    const bool file_get = request.method() == http::verb::get || request.method() == http::verb::head;
+    const bool file_path =
+        !is_api(target->path) && target->path != "/ws" && target->path.substr(0, kStreamPrefix.size()) != kStreamPrefix;
+    if (file_get && file_path) {
+      if (std::optional<Response> file = context_.files.serve_without_token(request, target->path)) {
+        file->keep_alive(request.keep_alive());
+        return send(std::move(*file));
+      }
+    }
     Response response =
         json_error(http::status::unauthorized, "unauthorized",
                    "a valid token is required: Authorization: Bearer TOKEN or ?token=TOKEN", request.version());

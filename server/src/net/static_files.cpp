@@ -11,6 +11,30 @@ namespace {
 
 constexpr std::uintmax_t kMaxFileBytes = 32 * 1024 * 1024;
 
+bool has_segment(const std::filesystem::path& relative, std::string_view name) {
+  for (const std::filesystem::path& segment : relative) {
+    if (segment == name) return true;
+  }
+  return false;
+}
+
+std::optional<Response> file_response(const Request& request, const std::filesystem::path& file, http::status status) {
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(file, error);
+  if (error || size > kMaxFileBytes) return std::nullopt;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream content;
+  content << in.rdbuf();
+  Response response{status, request.version()};
+  response.set(http::field::content_type, std::string(content_type_of(file)));
+  response.set(http::field::cache_control, status == http::status::ok ? "no-cache" : "no-store");
+  response.body() = content.str();
+  response.prepare_payload();
+  if (request.method() == http::verb::head) response.body().clear();
+  return response;
+}
+
 }  // namespace
 
 std::string_view content_type_of(const std::filesystem::path& file) {
@@ -48,6 +72,7 @@ std::optional<std::filesystem::path> StaticFiles::resolve(std::string_view path)
   // A symbolic link inside web/ must not lead outside it.
   const auto [root_end, file_it] = std::mismatch(root_.begin(), root_.end(), file.begin(), file.end());
   if (root_end != root_.end()) return std::nullopt;
+  if (has_segment(file.lexically_relative(root_), "node_modules")) return std::nullopt;
   if (!std::filesystem::is_regular_file(file, error)) return std::nullopt;
   return file;
 }
@@ -55,20 +80,22 @@ std::optional<std::filesystem::path> StaticFiles::resolve(std::string_view path)
 std::optional<Response> StaticFiles::serve(const Request& request, std::string_view path) const {
   const std::optional<std::filesystem::path> file = resolve(path);
   if (!file) return std::nullopt;
-  std::error_code error;
-  const std::uintmax_t size = std::filesystem::file_size(*file, error);
-  if (error || size > kMaxFileBytes) return std::nullopt;
-  std::ifstream in(*file, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream content;
-  content << in.rdbuf();
-  Response response{http::status::ok, request.version()};
-  response.set(http::field::content_type, std::string(content_type_of(*file)));
-  response.set(http::field::cache_control, "no-cache");
-  response.body() = content.str();
-  response.prepare_payload();
-  if (request.method() == http::verb::head) response.body().clear();
-  return response;
+  return file_response(request, *file, http::status::ok);
+}
+
+std::optional<Response> StaticFiles::serve_without_token(const Request& request, std::string_view path) const {
+  const std::optional<std::filesystem::path> file = resolve(path);
+  if (!file) return std::nullopt;
+  const std::string extension = file->extension().string();
+  if (extension == ".html") {
+    std::optional<Response> page = file_response(request, *file, http::status::unauthorized);
+    if (page) page->set(http::field::www_authenticate, "Bearer");
+    return page;
+  }
+  if (extension == ".js" || extension == ".mjs" || extension == ".css") {
+    return file_response(request, *file, http::status::ok);
+  }
+  return std::nullopt;
 }
 
 }  // namespace smc::net

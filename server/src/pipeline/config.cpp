@@ -23,6 +23,11 @@ void visit_fields(stereo::StereoOptions& o, Visitor&& field) {
   field("speckle_range", o.speckle_range);
   field("roi_radius_px", o.roi_radius_px);
   field("roi_max_radius_px", o.roi_max_radius_px);
+  field("region_of_interest", o.region_of_interest);
+  field("roi_margin_px", o.roi_margin_px);
+  field("roi_search_window", o.roi_search_window);
+  field("process_width", o.process_width);
+  field("process_height", o.process_height);
 }
 
 template <typename Visitor>
@@ -45,8 +50,10 @@ void visit_fields(pose::PoseOptions& o, Visitor&& field) {
   field("model_level", o.model_level);
   field("neck_ratio", o.neck_ratio);
   field("head_offset_ratio", o.head_offset_ratio);
+  field("head_blob_weight", o.head_blob_weight);
   field("min_elongation", o.min_elongation);
   field("min_leg_ratio", o.min_leg_ratio);
+  field("foot_drop_ratio", o.foot_drop_ratio);
   field("hip_inward_ratio", o.hip_inward_ratio);
   field("hip_inward_ratio_lateral", o.hip_inward_ratio_lateral);
   field("waist_offset_ratio", o.waist_offset_ratio);
@@ -57,6 +64,20 @@ template <typename Visitor>
 void visit_fields(pose::DirectionOptions& o, Visitor&& field) {
   field("window_s", o.window_s);
   field("stationary_speed_mps", o.stationary_speed_mps);
+}
+
+template <typename Visitor>
+void visit_fields(pose::TrackingOptions& o, Visitor&& field) {
+  field("enabled", o.enabled);
+  field("accel_noise_body_mps2", o.accel_noise_body_mps2);
+  field("accel_noise_limb_mps2", o.accel_noise_limb_mps2);
+  field("measurement_noise_xy_m", o.measurement_noise_xy_m);
+  field("measurement_noise_z_m", o.measurement_noise_z_m);
+  field("gate_sigmas", o.gate_sigmas);
+  field("max_rejections", o.max_rejections);
+  field("max_coast_frames", o.max_coast_frames);
+  field("gate_limbs", o.gate_limbs);
+  field("max_gap_s", o.max_gap_s);
 }
 
 template <typename Visitor>
@@ -71,6 +92,7 @@ void visit_sections(Config& c, Visitor&& section) {
   section("segment", c.segment);
   section("pose", c.pose);
   section("direction", c.direction);
+  section("tracking", c.tracking);
   section("metrics", c.metrics);
 }
 
@@ -117,8 +139,8 @@ void patch_section(const std::string& name, const json& patch, auto& options) {
 
 std::vector<std::string> Config::validate() const {
   std::vector<std::string> errors;
-  for (auto&& part :
-       {stereo.validate(), segment.validate(), pose.validate(), direction.validate(), metrics.validate()}) {
+  for (auto&& part : {stereo.validate(), segment.validate(), pose.validate(), direction.validate(), tracking.validate(),
+                      metrics.validate()}) {
     errors.insert(errors.end(), part.begin(), part.end());
   }
   return errors;

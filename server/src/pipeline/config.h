@@ -13,6 +13,7 @@
 
 #include "metrics/metrics_tracker.h"
 #include "pose/direction_classifier.h"
+#include "pose/joint_tracker.h"
 #include "pose/pose_estimator.h"
 #include "segment/segmenter.h"
 #include "stereo/stereo_options.h"
@@ -24,6 +25,7 @@ struct Config {
   segment::SegmentOptions segment;
   pose::PoseOptions pose;
   pose::DirectionOptions direction;
+  pose::TrackingOptions tracking;
   metrics::MetricsOptions metrics;
 
   std::vector<std::string> validate() const;

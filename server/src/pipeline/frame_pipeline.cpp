@@ -2,7 +2,11 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
+#include <string>
+
 #include "core/check.h"
+#include "preview/pixel_scale.h"
 #include "stereo/depth_lookup.h"
 
 namespace smc::pipeline {
@@ -20,6 +24,21 @@ const Config& validated(const Config& config) {
   return config;
 }
 
+std::string size_text(cv::Size size) { return std::to_string(size.width) + "x" + std::to_string(size.height); }
+
+// The processing size of a configuration for a camera: the camera's when none is set. Throws core::InputError
+// when it is larger than the camera's images or changes their aspect by more than a pixel.
+cv::Size processing_size(const Config& config, cv::Size camera) {
+  const cv::Size wanted = config.stereo.process_size();
+  if (wanted.area() == 0) return camera;
+  const double exact_height = static_cast<double>(wanted.width) * camera.height / camera.width;
+  if (wanted.width > camera.width || wanted.height > camera.height || std::abs(exact_height - wanted.height) > 1.0) {
+    throw core::InputError("stereo.process_width x process_height must keep the camera's aspect and not exceed its " +
+                           size_text(camera) + ", got " + size_text(wanted));
+  }
+  return wanted;
+}
+
 void add_stats(core::DepthLookupStats& total, const core::DepthLookupStats& part) {
   total.lookups += part.lookups;
   total.direct += part.direct;
@@ -32,54 +51,73 @@ void add_stats(core::DepthLookupStats& total, const core::DepthLookupStats& part
 
 FramePipeline::FramePipeline(const Config& config, const stereo::StereoCalibration& calibration)
     : config_(validated(config)),
-      rectifier_(calibration),
+      camera_size_(calibration.image_size),
+      rectifier_(calibration, processing_size(config_, calibration.image_size)),
       matcher_(config_.stereo),
       segmenter_(config_.segment, config_.stereo, rectifier_.geometry()),
       pose_(config_.pose),
       direction_(config_.direction),
-      metrics_(config_.metrics) {}
+      tracker_(config_.tracking, rectifier_.geometry()),
+      metrics_(config_.metrics),
+      regions_(config_.segment, config_.stereo) {}
 
 void FramePipeline::reset() {
   segmenter_.reset();
+  regions_.reset();
   direction_.reset();
+  sides_.reset();
+  tracker_.reset();
   metrics_.reset();
 }
 
-void FramePipeline::to_grey(const cv::Mat& image, cv::Mat& grey) const {
-  if (image.channels() == 1) {
-    grey = image;
-  } else {
-    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-  }
+cv::Mat FramePipeline::grey_of(const cv::Mat& image, cv::Mat& buffer) {
+  if (image.channels() == 1) return image;
+  cv::cvtColor(image, buffer, cv::COLOR_BGR2GRAY);
+  return buffer;
 }
 
 core::FrameResult FramePipeline::process(const core::StereoFrame& frame) {
-  const cv::Size expected = rectifier_.geometry().image_size;
-  if (frame.left.size() != expected || frame.right.size() != expected) {
-    throw core::InputError("frame " + std::to_string(frame.index) + " is " + std::to_string(frame.left.cols) + "x" +
-                           std::to_string(frame.left.rows) + " but the calibration is for " +
-                           std::to_string(expected.width) + "x" + std::to_string(expected.height));
+  const cv::Size processed = rectifier_.geometry().image_size;
+  const bool camera_sized = frame.left.size() == camera_size_ && frame.right.size() == camera_size_;
+  if (!camera_sized && (frame.left.size() != processed || frame.right.size() != processed)) {
+    throw core::InputError("frame " + std::to_string(frame.index) + " is " + size_text(frame.left.size()) +
+                           " but the calibration is for " + size_text(camera_size_));
   }
   core::FrameResult result;
   result.index = frame.index;
   result.time_s = frame.time_s;
 
   auto start = Clock::now();
-  to_grey(frame.left, left_input_grey_);
-  to_grey(frame.right, right_input_grey_);
+  // Headers of the frame's own buffers where possible; none is kept past this call, so a source may reuse them.
+  cv::Mat left = grey_of(frame.left, left_input_grey_), right = grey_of(frame.right, right_input_grey_);
+  if (left.size() != processed) {  // camera-size frames for a smaller processing size
+    cv::resize(left, left_resized_, processed, 0, 0, cv::INTER_AREA);
+    cv::resize(right, right_resized_, processed, 0, 0, cv::INTER_AREA);
+    left = left_resized_;
+    right = right_resized_;
+  }
   times_.grey_ms = elapsed_ms(start);
 
   start = Clock::now();
-  rectifier_.rectify(left_input_grey_, right_input_grey_, artifacts_.left_grey, artifacts_.right_grey);
+  rectifier_.rectify_left(left, artifacts_.left_grey);
   times_.rectify_ms = elapsed_ms(start);
 
-  start = Clock::now();
-  matcher_.compute(artifacts_.left_grey, artifacts_.right_grey, artifacts_.disparity16);
-  times_.stereo_ms = elapsed_ms(start);
-
+  const bool regions = config_.stereo.region_of_interest && matcher_.supports_regions() && !full_disparity_requested_;
+  full_disparity_requested_ = false;
+  times_.regions_ms = 0;
+  if (regions) {
+    start = Clock::now();
+    const std::vector<cv::Rect>& planned =
+        regions_.plan(artifacts_.left_grey, segmenter_.floor_region_due(artifacts_.left_grey.size()));
+    times_.regions_ms = elapsed_ms(start);
+    match_regions(right, planned);
+  } else {
+    match_full_frame(right);
+  }
   start = Clock::now();
   const segment::SegmentationResult& segmentation = segmenter_.segment(artifacts_.left_grey, artifacts_.disparity16);
   artifacts_.segmentation = &segmentation;
+  if (regions) regions_.observe(segmentation);
   times_.segment_ms = elapsed_ms(start);
 
   times_.pose_ms = 0;
@@ -90,7 +128,48 @@ core::FrameResult FramePipeline::process(const core::StereoFrame& frame) {
     person.id = static_cast<int>(i);
     result.people.push_back(std::move(person));
   }
+  // Results are reported in the camera's rectified pixels whatever the processing size.
+  preview::scale_pixels(result, static_cast<double>(camera_size_.width) / processed.width);
   return result;
+}
+
+void FramePipeline::match_full_frame(const cv::Mat& right) {
+  auto start = Clock::now();
+  rectifier_.rectify_right_region(right, cv::Rect(cv::Point(0, 0), right.size()), artifacts_.right_grey);
+  times_.rectify_ms += elapsed_ms(start);
+  start = Clock::now();
+  matcher_.compute(artifacts_.left_grey, artifacts_.right_grey, artifacts_.disparity16);
+  times_.stereo_ms = elapsed_ms(start);
+  times_.stereo_fraction = 1.0;
+  artifacts_.full_disparity = true;
+  written_.assign(1, cv::Rect(cv::Point(0, 0), artifacts_.disparity16.size()));
+}
+
+void FramePipeline::match_regions(const cv::Mat& right, const std::vector<cv::Rect>& regions) {
+  const cv::Size size = artifacts_.left_grey.size();
+  auto start = Clock::now();
+  cv::Mat& disparity = artifacts_.disparity16;
+  if (disparity.size() != size || disparity.type() != CV_16SC1) {
+    disparity.create(size, CV_16SC1);
+    written_.assign(1, cv::Rect(cv::Point(0, 0), size));
+  }
+  // Only what an earlier frame wrote is reset: everywhere else the buffer already says "no disparity".
+  for (const cv::Rect& r : written_) disparity(r).setTo(matcher_.invalid_value());
+  written_ = regions;
+  double matched_px = 0;
+  double rectify_ms = 0;
+  for (const cv::Rect& region : regions) {
+    const cv::Rect crop = matcher_.crop_for(region, size);
+    const auto remap_start = Clock::now();
+    rectifier_.rectify_right_region(right, crop, artifacts_.right_grey);
+    rectify_ms += elapsed_ms(remap_start);
+    matcher_.compute_region(artifacts_.left_grey, artifacts_.right_grey, region, disparity);
+    matched_px += static_cast<double>(crop.area());
+  }
+  times_.rectify_ms += rectify_ms;
+  times_.stereo_ms = elapsed_ms(start) - rectify_ms;
+  times_.stereo_fraction = matched_px / static_cast<double>(size.area());
+  artifacts_.full_disparity = false;
 }
 
 core::PersonResult FramePipeline::process_person(const segment::Silhouette& silhouette, double time_s,
@@ -99,7 +178,8 @@ core::PersonResult FramePipeline::process_person(const segment::Silhouette& silh
   stereo::DepthLookup depth(artifacts_.disparity16, rectifier_.geometry(), config_.stereo, silhouette.mask);
   core::PersonResult person;
   // Left/right assignment uses the direction known so far; this frame's centre of mass then updates it.
-  person.skeleton = pose_.estimate(silhouette, depth, direction_.current());
+  person.skeleton = pose_.estimate(silhouette, depth, direction_.current(), &sides_);
+  tracker_.update(person.skeleton, time_s);
   const core::KeypointEstimate& waist = person.skeleton[core::Keypoint::kWaist];
   person.direction = waist.found && waist.depth != core::DepthSource::kNone
                          ? direction_.update(waist.position_m, time_s)

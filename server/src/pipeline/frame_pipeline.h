@@ -6,12 +6,15 @@
 
 #include <chrono>
 #include <memory>
+#include <vector>
 
 #include "core/frame.h"
 #include "core/result.h"
 #include "metrics/metrics_tracker.h"
 #include "pipeline/config.h"
+#include "pipeline/stereo_regions.h"
 #include "pose/direction_classifier.h"
+#include "pose/joint_tracker.h"
 #include "pose/pose_estimator.h"
 #include "segment/segmenter.h"
 #include "stereo/calibration.h"
@@ -28,14 +31,17 @@ struct StageTimes {
   double segment_ms = 0;
   double pose_ms = 0;
   double metrics_ms = 0;
-  double total_ms() const { return grey_ms + rectify_ms + stereo_ms + segment_ms + pose_ms + metrics_ms; }
+  double regions_ms = 0;         // planning where stereo is needed (its own double difference)
+  double stereo_fraction = 1.0;  // matched pixels / image pixels (the crops StereoBM ran on)
+  double total_ms() const { return grey_ms + rectify_ms + regions_ms + stereo_ms + segment_ms + pose_ms + metrics_ms; }
 };
 
 // The intermediate images of the last frame, for previews and debugging. Valid until the next process().
 struct FrameArtifacts {
   cv::Mat left_grey, right_grey;  // rectified
-  cv::Mat disparity16;            // CV_16S fixed point
+  cv::Mat disparity16;            // CV_16S fixed point; only the stereo regions are valid unless full_disparity
   const segment::SegmentationResult* segmentation = nullptr;
+  bool full_disparity = false;  // disparity16 holds the whole frame (the disparity preview is drawn from it)
 };
 
 class FramePipeline {
@@ -45,25 +51,38 @@ class FramePipeline {
 
   core::FrameResult process(const core::StereoFrame& frame);
   void reset();
+  // The next process() matches the whole frame (someone watches the disparity preview), once.
+  void request_full_disparity() { full_disparity_requested_ = true; }
 
   const StageTimes& last_times() const { return times_; }
   const FrameArtifacts& artifacts() const { return artifacts_; }
+  // The geometry of the processing size (artifacts are at this size; results are in camera_size() pixels).
   const stereo::RectifiedGeometry& geometry() const { return rectifier_.geometry(); }
+  cv::Size camera_size() const { return camera_size_; }
   const Config& config() const { return config_; }
 
  private:
-  void to_grey(const cv::Mat& image, cv::Mat& grey) const;
+  // image itself when grey, else its conversion into buffer.
+  static cv::Mat grey_of(const cv::Mat& image, cv::Mat& buffer);
+  void match_regions(const cv::Mat& right, const std::vector<cv::Rect>& regions);
+  void match_full_frame(const cv::Mat& right);
   core::PersonResult process_person(const segment::Silhouette& person, double time_s,
                                     core::DepthLookupStats& depth_stats);
 
   Config config_;
+  cv::Size camera_size_;  // the calibration's; results are reported in its rectified pixels
   stereo::Rectifier rectifier_;
   stereo::Matcher matcher_;
   segment::Segmenter segmenter_;
   pose::PoseEstimator pose_;
   pose::DirectionClassifier direction_;
+  pose::SideKeepers sides_;     // left/right held over time
+  pose::JointTracker tracker_;  // per-joint Kalman filters (report 2.2.1)
   metrics::MetricsTracker metrics_;
-  cv::Mat left_input_grey_, right_input_grey_;
+  StereoRegionPlanner regions_;
+  bool full_disparity_requested_ = false;
+  std::vector<cv::Rect> written_;  // where disparity16 holds disparities of an earlier frame
+  cv::Mat left_input_grey_, right_input_grey_, left_resized_, right_resized_;  // conversion buffers
   FrameArtifacts artifacts_;
   StageTimes times_;
 };

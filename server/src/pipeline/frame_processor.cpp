@@ -14,11 +14,15 @@ class PipelineProcessor final : public FrameProcessor {
 
   core::FrameResult process(const core::StereoFrame& frame) override { return pipeline_.process(frame); }
   void reset() override { pipeline_.reset(); }
+  void prepare(ChannelSet previews_due) override {
+    if (previews_due[preview::index_of(preview::Channel::kDisparity)]) pipeline_.request_full_disparity();
+  }
 
   preview::PreviewSources preview_sources(ChannelSet wanted) const override {
     const FrameArtifacts& artifacts = pipeline_.artifacts();
     preview::PreviewSources sources;
     sources.num_disparities = pipeline_.config().stereo.num_disparities;
+    sources.pixel_scale = static_cast<double>(pipeline_.geometry().image_size.width) / pipeline_.camera_size().width;
     if (wanted[preview::index_of(preview::Channel::kLeft)] || wanted[preview::index_of(preview::Channel::kOverlay)]) {
       sources.left_grey = artifacts.left_grey.clone();
     }

@@ -29,6 +29,9 @@ class FrameProcessor {
   virtual core::FrameResult process(const core::StereoFrame& frame) = 0;
   // Forgets what earlier frames taught (frame differencing, tracks): a looping recording starts again.
   virtual void reset() {}
+  // Called before process() with the preview channels that will be taken from that frame, so that work only a
+  // preview needs (the full-frame disparity) is done on those frames only.
+  virtual void prepare(ChannelSet /*previews_due*/) {}
   // Deep copies of the last frame's images that the wanted channels need (others left empty), so the preview
   // thread may draw them while the next frame is processed.
   virtual preview::PreviewSources preview_sources(ChannelSet wanted) const = 0;

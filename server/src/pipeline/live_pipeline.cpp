@@ -78,9 +78,20 @@ void LivePipeline::stop() {
   }
   wake_.notify_all();
   queue_.close();
+  source_->interrupt();  // a live camera's next() may be waiting for the device
   for (std::jthread* thread : {&capture_thread_, &processing_thread_, &preview_thread_}) {
     if (thread->joinable()) thread->join();
   }
+}
+
+Subscription LivePipeline::tap_frames(FrameTap tap) {
+  const std::lock_guard lock(tap_mutex_);
+  SMC_CHECK(!tap_, "one frame tap at a time");
+  tap_ = std::move(tap);
+  return Subscription([this] {
+    const std::lock_guard unlock(tap_mutex_);
+    tap_ = nullptr;
+  });
 }
 
 Subscription LivePipeline::watch(preview::Channel channel, double max_fps) {
@@ -195,7 +206,14 @@ void LivePipeline::process_one(Captured& captured) {
   // would count as motion and as a burst of speed.
   const std::int64_t loop_frames = options_.loop_frames;
   if (loop_frames > 0 && captured.frame.index > 0 && captured.frame.index % loop_frames == 0) processor_->reset();
+  {
+    const std::lock_guard tap_lock(tap_mutex_);
+    if (tap_ && tap_(captured.frame)) processor_->reset();
+  }
 
+  // The previews this frame will feed are decided before processing, so the processor can prepare them.
+  const ChannelSet channels = due_channels(SteadyClock::now());
+  processor_->prepare(channels);
   auto result = std::make_shared<const core::FrameResult>(processor_->process(captured.frame));
   const SteadyClock::time_point done = SteadyClock::now();
   const double processing_ms = ms_between(captured.captured, done);
@@ -212,7 +230,6 @@ void LivePipeline::process_one(Captured& captured) {
   }
   frames_.publish(LiveFrame{result, captured.captured, processing_ms});
 
-  const ChannelSet channels = due_channels(done);
   if (channels.none()) return;
   PreviewJob job{result, captured.captured, channels, processor_->preview_sources(channels)};
   {

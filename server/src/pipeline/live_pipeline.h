@@ -13,6 +13,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -97,6 +98,11 @@ class LivePipeline {
 
   // Callbacks run on the processing (frames) and preview (previews) threads; the list outlives them.
   Subscription subscribe_frames(Subscribers<LiveFrame>::Callback callback) { return frames_.add(std::move(callback)); }
+  // Raw-frame tap (issue 5, raw session recording): called on the processing thread with each frame about to be
+  // processed; returning true resets the processor first, so what follows is processed from a clean state as a
+  // replay of a recording starting there would be. One tap at a time; it must return quickly.
+  using FrameTap = std::function<bool(const core::StereoFrame&)>;
+  Subscription tap_frames(FrameTap tap);
   Subscription subscribe_previews(Subscribers<PreviewFrame>::Callback callback) {
     return previews_.add(std::move(callback));
   }
@@ -138,6 +144,8 @@ class LivePipeline {
   BoundedQueue<Captured> queue_;
   Subscribers<LiveFrame> frames_;
   Subscribers<PreviewFrame> previews_;
+  std::mutex tap_mutex_;  // guards tap_; held while it runs
+  FrameTap tap_;
 
   mutable std::mutex mutex_;  // guards everything below
   std::condition_variable wake_;

@@ -2,6 +2,7 @@
 
 #include <opencv2/core/utility.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 #include <thread>
@@ -18,7 +19,12 @@ using Clock = std::chrono::steady_clock;
 struct DecodedFrame {
   core::StereoFrame frame;
   double decode_ms = 0.0;
+  Clock::time_point started;
 };
+
+double ms_since(Clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+}
 
 // Restores OpenCV's thread count when a run ends, whatever way it ends.
 class OpenCvThreads {
@@ -36,7 +42,7 @@ std::optional<DecodedFrame> decode_next(capture::RecordingSource& source) {
   const auto start = Clock::now();
   std::optional<core::StereoFrame> frame = source.next();
   if (!frame) return std::nullopt;
-  return DecodedFrame{std::move(*frame), std::chrono::duration<double, std::milli>(Clock::now() - start).count()};
+  return DecodedFrame{std::move(*frame), ms_since(start), start};
 }
 
 bool within_limit(std::int64_t frames, const OfflineOptions& options) {
@@ -48,7 +54,8 @@ bool within_limit(std::int64_t frames, const OfflineOptions& options) {
 OfflineStats process_recording(const std::filesystem::path& recording, const Config& config,
                                const OfflineOptions& options, const FrameSink& sink) {
   // The source first: it checks the folder and recording.json, the errors a user meets first.
-  capture::RecordingSource source(recording, {capture::DecodeMode::kGray, false});
+  // Decoded straight at the processing size when a JPEG scaling factor gives it (else FramePipeline resamples).
+  capture::RecordingSource source(recording, {capture::DecodeMode::kGray, false, config.stereo.process_size()});
   const stereo::StereoCalibration calibration =
       stereo::load_calibration(capture::RecordingPaths{recording}.calibration());
   if (source.recording().eye_size != calibration.image_size) {
@@ -69,10 +76,11 @@ OfflineStats process_recording(const std::filesystem::path& recording, const Con
       std::optional<DecodedFrame> decoded = decode_next(source);
       if (!decoded) break;
       sink(pipeline.process(decoded->frame), pipeline, decoded->decode_ms);
+      stats.latency_ms.push_back(ms_since(decoded->started));
       ++stats.frames;
     }
   } else {
-    BoundedQueue<DecodedFrame> queue(4, OverflowPolicy::kBlock);
+    BoundedQueue<DecodedFrame> queue(std::max<std::size_t>(1, options.queue_capacity), OverflowPolicy::kBlock);
     std::exception_ptr decode_error;
     std::jthread decoder([&] {
       try {
@@ -90,6 +98,7 @@ OfflineStats process_recording(const std::filesystem::path& recording, const Con
     try {
       while (std::optional<DecodedFrame> decoded = queue.pop()) {
         sink(pipeline.process(decoded->frame), pipeline, decoded->decode_ms);
+        stats.latency_ms.push_back(ms_since(decoded->started));
         ++stats.frames;
       }
     } catch (...) {

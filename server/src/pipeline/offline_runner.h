@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <vector>
 
 #include "pipeline/config.h"
 #include "pipeline/frame_pipeline.h"
@@ -13,13 +14,15 @@
 namespace smc::pipeline {
 
 struct OfflineOptions {
-  int threads = 0;              // 0: all cores; 1: single-threaded
-  std::int64_t max_frames = 0;  // 0: the whole recording
+  int threads = 0;                 // 0: all cores; 1: single-threaded
+  std::int64_t max_frames = 0;     // 0: the whole recording
+  std::size_t queue_capacity = 4;  // decoded frames waiting for processing (threads > 1)
 };
 
 struct OfflineStats {
   std::int64_t frames = 0;
   double wall_s = 0.0;
+  std::vector<double> latency_ms;  // per frame: decoding started -> the sink returned
   double fps() const { return wall_s > 0 ? static_cast<double>(frames) / wall_s : 0.0; }
 };
 

@@ -20,7 +20,7 @@ void RunSummary::add(const core::FrameResult& frame) {
   }
   ++frames_with_person_;
   const core::PersonResult& person = frame.people.front();
-  ++level_counts_[static_cast<std::size_t>(std::clamp(person.skeleton.model_level, 0, 5))];
+  ++level_counts_[static_cast<std::size_t>(std::clamp(person.skeleton.model_level, 0, core::kMaxModelLevel))];
   const core::Metrics& m = person.metrics;
   if (std::isfinite(m.speed_mps)) {
     speed_sum_ += m.speed_mps;

@@ -27,7 +27,7 @@ class RunSummary {
   double mean_speed_mps() const { return speed_count_ > 0 ? speed_sum_ / speed_count_ : 0.0; }
   double max_speed_mps() const { return max_speed_mps_; }
   double mean_abs_accel_mps2() const { return accel_count_ > 0 ? accel_sum_ / accel_count_ : 0.0; }
-  const std::array<std::int64_t, 6>& level_counts() const { return level_counts_; }
+  const std::array<std::int64_t, core::kMaxModelLevel + 1>& level_counts() const { return level_counts_; }
   const core::DepthLookupStats& depth_stats() const { return depth_; }
   // Fraction of depth look-ups whose pixel had no disparity of its own (report 4.3: 12 %).
   double depth_fallback_rate() const;
@@ -43,7 +43,7 @@ class RunSummary {
   std::optional<std::pair<std::int64_t, cv::Point3d>> last_track_point_;
   double speed_sum_ = 0.0, max_speed_mps_ = 0.0, accel_sum_ = 0.0;
   std::int64_t speed_count_ = 0, accel_count_ = 0;
-  std::array<std::int64_t, 6> level_counts_{};
+  std::array<std::int64_t, core::kMaxModelLevel + 1> level_counts_{};
   core::DepthLookupStats depth_;
 };
 

@@ -6,10 +6,22 @@
 //   from the camera (smaller disparity) is the left one;
 // - right_to_left: the farther one is the right one ("the furthest foot away would be considered the right").
 // When the depths cannot tell the two apart, the lateral cases fall back to the facing-the-camera rule.
-// Thread-safety: stateless functions.
+// SideKeeper makes the assignment hold over time: one frame's rule is evidence with a strength (how far apart
+// the depths or the image positions are), not the answer. Seen from the side the feet change their image
+// order only where they cross, so between two crossings "the candidate at smaller x is the left" is one fact:
+// the keeper sums the frames' evidence for it over the stretch and answers with the sum's sign; at a crossing
+// (the candidates closer than kCrossingRatio body heights) the order flips, and so does the sum, carried over
+// at a reduced weight as the next stretch's prior. So a foot keeps its side through a stride, and one frame of
+// depth that blends into the floor does not swap it. Facing or backing the camera the image order is the
+// evidence itself, and the keeper follows it.
+// Thread-safety: the functions are stateless; SideKeeper is not thread-safe.
 #pragma once
 
 #include <opencv2/core.hpp>
+
+#include <array>
+#include <deque>
+#include <optional>
 
 #include "core/direction.h"
 #include "stereo/depth_lookup.h"
@@ -25,5 +37,47 @@ int farther_candidate(const stereo::DepthLookup& depth, const cv::Point2d& candi
 
 // Index (0 or 1) of the person's left candidate; farther: result of farther_candidate (used when lateral).
 int left_candidate(core::Direction direction, int farther);
+
+// One frame's vote: which candidate (0 or 1) is the left, with a strength in [0, 1] (0: no information).
+struct SideVote {
+  int left = 1;
+  double strength = 0.0;
+};
+
+// The vote of the rules above. disparity_difference_px: disparity of candidate 1 minus candidate 0 (NaN when
+// unknown); separation_px: image distance between the candidates; height_px: the body height.
+SideVote side_vote(core::Direction direction, double disparity_difference_px, double separation_px, double height_px);
+
+// The vote from the heading (the horizontal unit direction of walking, (x, z) of the camera frame): the
+// person's left points along (-heading_z, heading_x), so the candidate farther along it is the left one. The
+// report's four rules are its special cases (walking right: the farther foot; away: the smaller x; ...), and
+// it holds in between, on a diagonal, where the stride runs along the depth and the depth rule fails.
+// candidates_m: the candidates in the camera frame; strength from their separation along the left axis.
+SideVote heading_vote(const std::array<cv::Point3d, 2>& candidates_m, const cv::Point2d& heading_xz);
+
+// The heading from the centre of mass over the last frames; none while the person moves less than
+// kMinHeadingTravelM over them (standing).
+class HeadingTracker {
+ public:
+  void observe(const cv::Point3d& com_m);
+  std::optional<cv::Point2d> heading() const;
+  void reset() { track_.clear(); }
+
+ private:
+  std::deque<cv::Point3d> track_;
+};
+
+class SideKeeper {
+ public:
+  // candidates: index 0 at smaller image x. Returns the index of the person's left candidate.
+  int assign(const std::array<cv::Point2d, 2>& candidates, const SideVote& vote, bool lateral, double height_px);
+  void reset();
+  // Evidence that candidate 0 is the left one in the current stretch (negative: candidate 1); for tests.
+  double evidence() const { return evidence_; }
+
+ private:
+  double evidence_ = 0.0;
+  bool crossing_ = false;
+};
 
 }  // namespace smc::pose

@@ -9,6 +9,7 @@
 #include "core/check.h"
 #include "pose/joint_finders.h"
 #include "pose/left_right.h"
+#include "pose/limb_finders.h"
 #include "pose/moments.h"
 
 namespace smc::pose {
@@ -21,8 +22,10 @@ constexpr double kMinHeadGapPx = 3.0;
 constexpr double kHeadStartRatio = 0.25;        // the march may start this far (body heights) below the body
 constexpr double kHipGapPx = 1.0;               // the hip scan must not jump over to a hanging arm
 constexpr double kMinHeadRiseRatio = 0.2;       // the head top lies at least this far above the waist
+constexpr double kHeadWindowRatio = 0.06;       // half width of the head search around its column, body heights
 constexpr double kFootRefineRatio = 0.05;       // radius of the foot centroid, in body heights
 constexpr double kSideDepthRadiusRatio = 0.04;  // ROI radius of the left/right depth comparison
+constexpr double kFootDepthRaiseRatio = 0.12;   // feet: depth compared on the shin, this far above the foot
 constexpr double kMinHalfWidthPx = 1.0;
 constexpr double kMaxLeanRad = 25.0 * CV_PI / 180.0;  // an axis farther from vertical is pulled by the arms
 constexpr double kConfidenceDirect = 1.0, kConfidenceRoi = 0.8, kConfidenceBody = 0.5, kConfidenceNoDepth = 0.25;
@@ -60,6 +63,53 @@ cv::Point2d body_up(std::initializer_list<const core::PrincipalAxis*> axes, doub
   return {0.0, -1.0};
 }
 
+// The head as the top blob of the silhouette: from the end of the march, up the columns near it to the
+// topmost row of the silhouette there, then the centroid of the pixels of the rows below it down to one head
+// height, each row's run through the head's column only (not a raised hand or a shoulder beside it).
+std::optional<cv::Point2d> head_blob_centre(const cv::Mat& mask, const cv::Point2d& top, double height_px,
+                                            double head_height_ratio) {
+  const int half_window = std::max(2, static_cast<int>(std::lround(kHeadWindowRatio * height_px)));
+  const int x0 = static_cast<int>(std::lround(top.x));
+  int y_top = static_cast<int>(std::lround(top.y));
+  const auto row_has = [&](int y) {
+    if (y < 0 || y >= mask.rows) return false;
+    const unsigned char* row = mask.ptr<unsigned char>(y);
+    for (int x = std::max(0, x0 - half_window); x <= std::min(mask.cols - 1, x0 + half_window); ++x) {
+      if (row[x] != 0) return true;
+    }
+    return false;
+  };
+  while (row_has(y_top - 1)) --y_top;
+  const int rows = std::max(2, static_cast<int>(std::lround(head_height_ratio * height_px)));
+  double sx = 0, sy = 0, n = 0;
+  double centre_x = x0;
+  for (int y = y_top; y < std::min(mask.rows, y_top + rows); ++y) {
+    const unsigned char* row = mask.ptr<unsigned char>(y);
+    // The run through the head's column (the nearest set pixel within the window starts it).
+    int seed = -1;
+    for (int d = 0; d <= half_window && seed < 0; ++d) {
+      const int c = static_cast<int>(std::lround(centre_x));
+      for (const int x : {c - d, c + d}) {
+        if (x >= 0 && x < mask.cols && row[x] != 0) {
+          seed = x;
+          break;
+        }
+      }
+    }
+    if (seed < 0) continue;
+    int first = seed, last = seed;
+    while (first > 0 && row[first - 1] != 0 && seed - first < half_window) --first;
+    while (last < mask.cols - 1 && row[last + 1] != 0 && last - seed < half_window) ++last;
+    const double count = last - first + 1;
+    sx += count * (first + last) / 2.0;
+    sy += count * y;
+    n += count;
+    centre_x = sx / n;  // follow the head, not the first column
+  }
+  if (n <= 0) return std::nullopt;
+  return cv::Point2d(sx / n, sy / n);
+}
+
 std::optional<cv::Point2d> find_head(const Body& body, const PoseOptions& options) {
   // Report 3.4: along the upper body's principal axis; else the legs' (arms raised), else the vertical.
   const core::PrincipalAxis upper = principal_axis(body.regions.upper);
@@ -70,7 +120,14 @@ std::optional<cv::Point2d> find_head(const Body& body, const PoseOptions& option
                     kHeadStartRatio * body.height_px);
   if (!top || body.com.y - top->y < kMinHeadRiseRatio * body.height_px) return std::nullopt;
   // Report: "a pre-specified value subtracted"; proportional to the body height, so right at any distance.
-  return *top - up * (options.head_offset_ratio * body.height_px);
+  const cv::Point2d offset = *top - up * (options.head_offset_ratio * body.height_px);
+  if (options.head_blob_weight > 0) {
+    if (const std::optional<cv::Point2d> centre =
+            head_blob_centre(body.mask, *top, body.height_px, 2.0 * options.head_offset_ratio)) {
+      return *centre * options.head_blob_weight + offset * (1.0 - options.head_blob_weight);
+    }
+  }
+  return offset;
 }
 
 std::optional<Pair> find_feet(const Body& body, const PoseOptions& options) {
@@ -81,6 +138,9 @@ std::optional<Pair> find_feet(const Body& body, const PoseOptions& options) {
     // A foot on the frame's edge may be cut off: the true foot is not in the image.
     if (!tips[i] || on_image_border(body.mask, *tips[i])) return std::nullopt;
     feet[i] = local_centroid(body.mask, *tips[i], std::max(1.0, kFootRefineRatio * body.height_px));
+    // The floor removal takes the lowest part of a foot standing on it (the sole and the floor share its
+    // disparity): the foot point (ankle-toe midpoint) lies below what is left.
+    feet[i].y += options.foot_drop_ratio * body.height_px;
     if (feet[i].y - body.com.y < options.min_leg_ratio * body.height_px) return std::nullopt;
   }
   return feet;
@@ -112,13 +172,33 @@ std::optional<Pair> find_hips(const Body& body, const PoseOptions& options, core
   return hips;
 }
 
-// Orders a pair as (left, right) of the person.
-Pair left_right(const Pair& candidates, const stereo::DepthLookup& depth, core::Direction direction, double height_px) {
-  const bool lateral = direction == core::Direction::kLeftToRight || direction == core::Direction::kRightToLeft;
+// Orders a pair as (left, right) of the person: this frame's rule as evidence for the keeper when there is one.
+// Depth is compared at the points raised by raise_ratio body heights toward the waist: a foot's own disparity
+// blends into the floor, the shin above it does not.
+Pair left_right(const Pair& candidates, const stereo::DepthLookup& depth, core::Direction direction, double height_px,
+                const Body& body, double raise_ratio, SideKeeper* keeper, const std::optional<cv::Point2d>& heading) {
+  bool lateral = direction == core::Direction::kLeftToRight || direction == core::Direction::kRightToLeft;
   const int radius_px = std::max(2, static_cast<int>(std::lround(kSideDepthRadiusRatio * height_px)));
-  const int farther = lateral ? farther_candidate(depth, candidates[0], candidates[1], radius_px) : kUnknownSide;
-  const std::size_t left = static_cast<std::size_t>(left_candidate(direction, farther));
-  return {candidates[left], candidates[1 - left]};
+  std::array<std::optional<double>, 2> d;
+  std::array<cv::Point2d, 2> at;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const cv::Point2d toward = body.com - candidates[i];
+    const double length = cv::norm(toward);
+    at[i] = length > 0 ? candidates[i] + toward * (raise_ratio * height_px / length) : candidates[i];
+    d[i] = depth.roi_average(at[i], radius_px);
+  }
+  SideVote vote;
+  if (heading && direction != core::Direction::kStationary && d[0] && d[1]) {
+    const stereo::RectifiedGeometry& g = depth.geometry();
+    vote = heading_vote({g.reproject(at[0], *d[0]), g.reproject(at[1], *d[1])}, *heading);
+    lateral = std::abs(heading->x) > std::abs(heading->y);
+  } else {
+    const double difference_px = lateral && d[0] && d[1] ? *d[1] - *d[0] : core::kNaN;
+    vote = side_vote(direction, difference_px, cv::norm(candidates[1] - candidates[0]), height_px);
+  }
+  const int left = keeper != nullptr ? keeper->assign(candidates, vote, lateral, height_px) : vote.left;
+  const auto l = static_cast<std::size_t>(left);
+  return {candidates[l], candidates[1 - l]};
 }
 
 // Moves a point of the camera frame away from the camera along its ray.
@@ -164,7 +244,7 @@ PoseEstimator::PoseEstimator(const PoseOptions& options) : options_(options) {
 }
 
 core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo::DepthLookup& depth,
-                                       core::Direction direction) const {
+                                       core::Direction direction, SideKeepers* keepers) const {
   core::Skeleton skeleton;
   if (!person.found || person.mask.empty() || person.bbox.empty()) return skeleton;
   SMC_CHECK(person.mask.type() == CV_8UC1, "CV_8U silhouette mask expected");
@@ -218,10 +298,18 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
     }
   }
 
+  // The heading for left/right, from the person's track (their centre at their disparity).
+  std::optional<cv::Point2d> heading;
+  if (keepers != nullptr && person.disparity_px > 0) {
+    keepers->heading.observe(depth.geometry().reproject(person.com_px, person.disparity_px));
+    heading = keepers->heading.heading();
+  }
+
   // Level 4: the feet, left/right from the movement direction.
   if (max_level >= 4 && level == 3) {
     if (const std::optional<Pair> feet = find_feet(body, options_)) {
-      const Pair sides = left_right(*feet, depth, direction, body.height_px);
+      const Pair sides = left_right(*feet, depth, direction, body.height_px, body, kFootDepthRaiseRatio,
+                                    keepers == nullptr ? nullptr : &keepers->feet, heading);
       set(Keypoint::kFootLeft, sides[0]);
       set(Keypoint::kFootRight, sides[1]);
       level = 4;
@@ -231,10 +319,33 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   // Level 5: the hips.
   if (max_level >= 5 && level == 4) {
     if (const std::optional<Pair> hips = find_hips(body, options_, direction)) {
-      const Pair sides = left_right(*hips, depth, direction, body.height_px);
+      const Pair sides = left_right(*hips, depth, direction, body.height_px, body, 0.0,
+                                    keepers == nullptr ? nullptr : &keepers->hips, heading);
       set(Keypoint::kHipLeft, sides[0]);
       set(Keypoint::kHipRight, sides[1]);
       level = 5;
+    }
+  }
+
+  // Level 6: knees, shoulders and hands from the level-5 joints (pose/limb_finders.h); only when asked for,
+  // auto stays at level 5 until the limbs are reliable (tests/e2e/accuracy_test.cpp measures them).
+  if (options_.model_level >= 6 && level == 5) {
+    const auto point = [&at](Keypoint k) { return at[static_cast<std::size_t>(core::index_of(k))]; };
+    const LimbInputs limb_inputs{
+        point(Keypoint::kWaist),
+        point(Keypoint::kNeck),
+        {point(Keypoint::kHipLeft), point(Keypoint::kHipRight)},
+        {point(Keypoint::kFootLeft), point(Keypoint::kFootRight)},
+        body.height_px,
+        direction == core::Direction::kLeftToRight || direction == core::Direction::kRightToLeft};
+    if (const std::optional<Limbs> limbs = find_limbs(person.mask, limb_inputs, LimbOptions{})) {
+      set(Keypoint::kKneeLeft, limbs->knees[0]);
+      set(Keypoint::kKneeRight, limbs->knees[1]);
+      set(Keypoint::kShoulderLeft, limbs->shoulders[0]);
+      set(Keypoint::kShoulderRight, limbs->shoulders[1]);
+      set(Keypoint::kHandLeft, limbs->hands[0]);
+      set(Keypoint::kHandRight, limbs->hands[1]);
+      level = 6;
     }
   }
 

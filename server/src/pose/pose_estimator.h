@@ -16,20 +16,27 @@
 
 #include "core/direction.h"
 #include "core/result.h"
+#include "pose/left_right.h"
 #include "segment/segmenter.h"
 #include "stereo/depth_lookup.h"
 
 namespace smc::pose {
 
 struct PoseOptions {
-  int model_level = 0;  // 0 = auto, else the highest level to build (1..5)
+  int model_level = 0;  // 0 = auto, else the highest level to build (1..6)
   // Neck at this fraction of the way from the waist to the head. The report's 75 % measures from the centre
   // of mass; from the hip joints (where the raised waist is) the shoulders' midpoint lies at about 70 %
   // (anthropometric ratios: hip 0.53, shoulder 0.81, head centre 0.935 of the height).
   double neck_ratio = 0.70;
   double head_offset_ratio = 0.065;  // head centre below the silhouette top, fraction of the body height
-  double min_elongation = 1.5;       // principal axis needs an elongated region (report 3.4)
-  double min_leg_ratio = 0.3;        // a foot must lie this far below the waist, fraction of the body height
+  // Weight of the centroid of the silhouette's top blob (two head offsets high) against the top minus the
+  // offset: the blob follows the head where the principal axis leaves it at its side.
+  double head_blob_weight = 0.5;
+  double min_elongation = 1.5;  // principal axis needs an elongated region (report 3.4)
+  // Feet moved down by this fraction of the body height: the floor removal cuts the lowest ~10 cm of a foot
+  // standing on the floor (sole and floor share its disparity), so the lowest pixels left lie above the foot.
+  double foot_drop_ratio = 0.05;
+  double min_leg_ratio = 0.3;  // a foot must lie this far below the waist, fraction of the body height
   // Seen from the side, the silhouette's centre of mass lies below the hip joints (the spread legs widen the
   // lower body); when walking parallel to the camera the waist is raised along the axis by this fraction of
   // the body height (0 = the report's centre of mass everywhere).
@@ -41,11 +48,23 @@ struct PoseOptions {
   std::vector<std::string> validate() const;
 };
 
+// The left/right keepers of one person's feet and hips.
+struct SideKeepers {
+  SideKeeper feet, hips;
+  HeadingTracker heading;
+  void reset() {
+    feet.reset();
+    hips.reset();
+    heading.reset();
+  }
+};
+
 class PoseEstimator {
  public:
   explicit PoseEstimator(const PoseOptions& options);
-  core::Skeleton estimate(const segment::Silhouette& person, stereo::DepthLookup& depth,
-                          core::Direction direction) const;
+  // sides: when given, keeps left and right consistent over time (left_right.h); one per tracked person.
+  core::Skeleton estimate(const segment::Silhouette& person, stereo::DepthLookup& depth, core::Direction direction,
+                          SideKeepers* sides = nullptr) const;
   const PoseOptions& options() const { return options_; }
 
  private:

@@ -6,11 +6,13 @@ namespace smc::pose {
 
 std::vector<std::string> PoseOptions::validate() const {
   core::Validator v("pose");
-  v.in_range("model_level", model_level, 0, 5);
+  v.in_range("model_level", model_level, 0, core::kMaxModelLevel);
   v.in_range("neck_ratio", neck_ratio, 0.3, 1.0);
   v.in_range("head_offset_ratio", head_offset_ratio, 0.0, 0.2);
   v.in_range("min_elongation", min_elongation, 1.0, 10.0);
   v.in_range("min_leg_ratio", min_leg_ratio, 0.0, 0.6);
+  v.in_range("head_blob_weight", head_blob_weight, 0.0, 1.0);
+  v.in_range("foot_drop_ratio", foot_drop_ratio, 0.0, 0.2);
   v.in_range("hip_inward_ratio", hip_inward_ratio, 0.0, 1.0);
   v.in_range("hip_inward_ratio_lateral", hip_inward_ratio_lateral, 0.0, 1.0);
   v.in_range("waist_offset_ratio", waist_offset_ratio, 0.0, 0.2);

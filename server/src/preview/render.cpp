@@ -6,6 +6,8 @@
 #include <cmath>
 #include <vector>
 
+#include "preview/pixel_scale.h"
+
 namespace smc::preview {
 namespace {
 
@@ -86,8 +88,13 @@ cv::Mat render(Channel channel, const PreviewSources& sources, const core::Frame
   switch (channel) {
     case Channel::kLeft:
       return sources.left_grey;
-    case Channel::kOverlay:
-      return sources.left_grey.empty() ? cv::Mat() : draw_overlay(sources.left_grey, frame);
+    case Channel::kOverlay: {
+      if (sources.left_grey.empty()) return {};
+      if (sources.pixel_scale == 1.0) return draw_overlay(sources.left_grey, frame);
+      core::FrameResult scaled = frame;  // the results in the preview image's pixels
+      scale_pixels(scaled, sources.pixel_scale);
+      return draw_overlay(sources.left_grey, scaled);
+    }
     case Channel::kDisparity:
       return sources.disparity16.empty() ? cv::Mat() : colorize_disparity(sources.disparity16, sources.num_disparities);
     case Channel::kMask:

@@ -19,6 +19,8 @@ struct PreviewSources {
   cv::Mat disparity16;  // CV_16S fixed point (4 fractional bits)
   cv::Mat mask;         // CV_8U: person silhouette (255) over the motion mask (128)
   int num_disparities = 32;
+  // The images' size over the size the results' pixels refer to (the processing size over the camera's, issue 7).
+  double pixel_scale = 1.0;
 };
 
 cv::Mat draw_overlay(const cv::Mat& left_grey, const core::FrameResult& frame);

@@ -55,6 +55,11 @@ bool refine(const std::vector<cv::Point3f>& samples, double inlier_px, cv::Vec3d
 
 }  // namespace
 
+cv::Rect FloorPlane::sample_region(cv::Size image) {
+  const int first_row = static_cast<int>(image.height * (1.0 - kLowerPartFraction));
+  return {0, first_row, image.width, image.height - first_row};
+}
+
 void FloorPlane::reset() {
   valid_ = false;
   frames_since_fit_ = 0;

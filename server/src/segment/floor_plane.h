@@ -24,6 +24,11 @@ class FloorPlane {
               int refresh_frames);
   bool valid() const { return valid_; }
   void reset();
+  // Whether the next update() fits (and so reads the disparity of sample_region()), for region-of-interest
+  // stereo (issue 7).
+  bool fit_due(int refresh_frames) const { return !valid_ || frames_since_fit_ + 1 >= refresh_frames; }
+  // The rows a fit samples: the lower part of the image, full width.
+  static cv::Rect sample_region(cv::Size image);
 
   double disparity_at(double u, double v) const { return a_ * u + b_ * v + c_; }
   // Height of the camera above the floor, f*B / |n| with n = (a f, b f, a cx + b cy + c) the plane's normal in

@@ -66,6 +66,12 @@ class Segmenter {
   // next call. geometry must outlive the segmenter.
   const SegmentationResult& segment(const cv::Mat& left_gray, const cv::Mat& disparity16);
   void reset();
+  // Where the next segment() reads its frame's disparity for the floor: the floor's sample rows when the plane
+  // is refitted on that frame, else empty (issue 7: region-of-interest stereo matches them only then).
+  cv::Rect floor_region_due(cv::Size image) const {
+    return options_.remove_floor && floor_.fit_due(options_.floor_refresh_frames) ? FloorPlane::sample_region(image)
+                                                                                  : cv::Rect();
+  }
 
  private:
   // Where to look for a person: a centre, its disparity and a spatial window.

@@ -1,14 +1,28 @@
 #include "stereo/matcher.h"
 
+#include <algorithm>
+
 #include "core/check.h"
 
 namespace smc::stereo {
+namespace {
+
+constexpr int kPrefilterSize = 9;
+
+// Grows [begin, end) to a multiple of quantum within [0, limit), first to the far side, then to the near one.
+void quantize(int& begin, int& end, int quantum, int limit) {
+  const int wanted = std::min(limit, (end - begin + quantum - 1) / quantum * quantum);
+  end = std::min(limit, begin + wanted);
+  begin = std::max(0, end - wanted);
+}
+
+}  // namespace
 
 Matcher::Matcher(const StereoOptions& options) : options_(options) {
   if (options.matcher == MatcherKind::kBlockMatching) {
     cv::Ptr<cv::StereoBM> bm = cv::StereoBM::create(options.num_disparities, options.block_size);
     bm->setPreFilterType(cv::StereoBM::PREFILTER_NORMALIZED_RESPONSE);
-    bm->setPreFilterSize(9);
+    bm->setPreFilterSize(kPrefilterSize);
     bm->setPreFilterCap(options.prefilter_cap);
     bm->setMinDisparity(options.min_disparity);
     bm->setTextureThreshold(options.texture_threshold);
@@ -32,6 +46,40 @@ void Matcher::compute(const cv::Mat& left, const cv::Mat& right, cv::Mat& dispar
   SMC_CHECK(left.type() == CV_8UC1 && right.type() == CV_8UC1, "grey 8-bit images expected");
   SMC_CHECK(left.size() == right.size(), left.size() << " vs " << right.size());
   matcher_->compute(left, right, disparity16);
+}
+
+cv::Rect Matcher::crop_for(const cv::Rect& region, cv::Size image) const {
+  // A disparity at x reads the prefiltered right image down to x - (max disparity) - block/2, and the prefilter
+  // reads prefilter/2 further; StereoBM marks the first (max disparity - 1) + block/2 columns, and block/2 rows
+  // at the top and bottom, of its input as invalid.
+  const int reach = options_.block_size / 2 + kPrefilterSize / 2 + 1;
+  const int max_disparity = std::max(0, options_.min_disparity + options_.num_disparities - 1);
+  const int margin = reach + kSpeckleMarginPx;
+  int x0 = region.x - margin - max_disparity, x1 = region.x + region.width + margin;
+  int y0 = region.y - margin, y1 = region.y + region.height + margin;
+  x0 = std::max(0, x0);
+  y0 = std::max(0, y0);
+  x1 = std::min(image.width, x1);
+  y1 = std::min(image.height, y1);
+  // StereoBM needs more columns than its disparity range and window to produce anything.
+  const int min_width = std::min(image.width, max_disparity + options_.block_size + 2 * reach);
+  if (x1 - x0 < min_width) x1 = std::min(image.width, x0 + min_width);
+  if (x1 - x0 < min_width) x0 = std::max(0, x1 - min_width);
+  quantize(x0, x1, kCropQuantumPx, image.width);
+  quantize(y0, y1, kCropQuantumPx, image.height);
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
+void Matcher::compute_region(const cv::Mat& left, const cv::Mat& right, const cv::Rect& region, cv::Mat& disparity16) {
+  SMC_CHECK(supports_regions(), "the " << to_string(options_.matcher) << " matcher has no regions");
+  SMC_CHECK(left.type() == CV_8UC1 && right.type() == CV_8UC1, "grey 8-bit images expected");
+  SMC_CHECK(left.size() == right.size() && disparity16.size() == left.size() && disparity16.type() == CV_16SC1,
+            left.size() << " " << right.size() << " " << disparity16.size());
+  const cv::Rect inside = region & cv::Rect(0, 0, left.cols, left.rows);
+  if (inside.empty()) return;
+  const cv::Rect crop = crop_for(inside, left.size());
+  matcher_->compute(left(crop), right(crop), crop_disparity_);
+  crop_disparity_(inside - crop.tl()).copyTo(disparity16(inside));
 }
 
 }  // namespace smc::stereo

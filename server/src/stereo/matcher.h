@@ -1,7 +1,12 @@
 // Correlation stereo on a rectified grey pair (report 2.1.1 eq. 2.4 SAD, 3.3): OpenCV's StereoBM, the same
 // SAD block matching as the Bumblebee's Triclops, or StereoSGBM as an option. Output: CV_16S disparity in
-// OpenCV's fixed point (pixels * 16), negative where there is none. Thread-safety: not thread-safe (the
-// matcher owns scratch buffers); use one per thread.
+// OpenCV's fixed point (pixels * 16), negative where there is none.
+// Region-of-interest stereo (issue 7): compute_region() matches only a crop around a region, grown by the reach
+// of the prefilter, the correlation window and the disparity range (plus a margin for the speckle filter), and
+// copies the region's disparities into the full-size output, so that inside the region they are those of the
+// full-frame match. StereoBM is local, so this holds pixel for pixel except for a speckle component cut by the
+// crop's edge; SGBM aggregates along whole image paths and has no regions (supports_regions() is false).
+// Thread-safety: not thread-safe (the matcher owns scratch buffers); use one per thread.
 #pragma once
 
 #include <opencv2/calib3d.hpp>
@@ -20,9 +25,26 @@ class Matcher {
   void compute(const cv::Mat& left, const cv::Mat& right, cv::Mat& disparity16) const;
   const StereoOptions& options() const { return options_; }
 
+  bool supports_regions() const { return options_.matcher == MatcherKind::kBlockMatching; }
+  // StereoBM's mark for "no disparity": (min_disparity - 1) * 16.
+  short invalid_value() const { return static_cast<short>((options_.min_disparity - 1) * kDisparityScale); }
+  // The rectangle of both images that compute_region() matches for a region, clipped to the image; the right
+  // image must be rectified there.
+  cv::Rect crop_for(const cv::Rect& region, cv::Size image) const;
+  // Writes the disparities of region (clipped to the image) into disparity16, which must be CV_16S of the
+  // images' size; pixels outside the region are left as they are. Needs supports_regions().
+  void compute_region(const cv::Mat& left, const cv::Mat& right, const cv::Rect& region, cv::Mat& disparity16);
+
+  // Extra pixels matched around a region so that a surface crossing its edge keeps enough of its extent for
+  // the speckle filter (surface validation) to judge it as the full frame would.
+  static constexpr int kSpeckleMarginPx = 8;
+  // Crop sizes are rounded up to this so that StereoBM's buffers are reallocated rarely.
+  static constexpr int kCropQuantumPx = 32;
+
  private:
   StereoOptions options_;
   cv::Ptr<cv::StereoMatcher> matcher_;
+  cv::Mat crop_disparity_;
 };
 
 }  // namespace smc::stereo

@@ -3,6 +3,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
+
 #include "core/check.h"
 
 namespace smc::stereo {
@@ -38,12 +40,58 @@ RectifiedGeometry compute_rectified_geometry(const StereoCalibration& c) {
   return g;
 }
 
-Rectifier::Rectifier(const StereoCalibration& calibration) : geometry_(compute_rectified_geometry(calibration)) {
+namespace {
+
+// The affine map of pixel centres from one image size to another, as a 3x3 matrix on homogeneous pixels.
+cv::Matx33d pixel_scale(cv::Size from, cv::Size to) {
+  const double sx = static_cast<double>(to.width) / from.width, sy = static_cast<double>(to.height) / from.height;
+  return {sx, 0, 0.5 * sx - 0.5, 0, sy, 0.5 * sy - 0.5, 0, 0, 1};
+}
+
+}  // namespace
+
+RectifiedGeometry scaled_geometry(const RectifiedGeometry& geometry, cv::Size size) {
+  SMC_CHECK(size.width > 0 && size.height > 0, size);
+  if (size == geometry.image_size) return geometry;
+  const double sx = static_cast<double>(size.width) / geometry.image_size.width;
+  const double sy = static_cast<double>(size.height) / geometry.image_size.height;
+  SMC_CHECK(std::abs(sx - sy) < 1e-3 * sx,
+            "processing size " << size << " changes the aspect of " << geometry.image_size);
+  const cv::Mat scale(pixel_scale(geometry.image_size, size));
+  RectifiedGeometry g = geometry;
+  g.image_size = size;
+  g.P1 = scale * geometry.P1;
+  g.P2 = scale * geometry.P2;
+  g.focal_px = g.P1.at<double>(0, 0);
+  g.cx = g.P1.at<double>(0, 2);
+  g.cy = g.P1.at<double>(1, 2);
+  // Q maps camera-size (u, v, d, 1); a processing pixel is u = (u' - o) / s, d = d' / s with o = (s - 1) / 2.
+  const double ox = 0.5 * sx - 0.5, oy = 0.5 * sy - 0.5;
+  const cv::Matx44d from_scaled(1 / sx, 0, 0, -ox / sx, 0, 1 / sy, 0, -oy / sy, 0, 0, 1 / sx, 0, 0, 0, 0, 1);
+  g.Q = cv::Mat(cv::Matx44d(geometry.Q) * from_scaled);
+  return g;
+}
+
+StereoCalibration scaled_calibration(const StereoCalibration& calibration, cv::Size size) {
+  StereoCalibration c = calibration;
+  if (size == calibration.image_size) return c;
+  const cv::Mat scale(pixel_scale(calibration.image_size, size));
+  c.image_size = size;
+  c.K1 = scale * calibration.K1;
+  c.K2 = scale * calibration.K2;
+  return c;
+}
+
+Rectifier::Rectifier(const StereoCalibration& calibration) : Rectifier(calibration, calibration.image_size) {}
+
+Rectifier::Rectifier(const StereoCalibration& calibration, cv::Size processing_size)
+    : geometry_(scaled_geometry(compute_rectified_geometry(calibration), processing_size)) {
+  const StereoCalibration scaled = scaled_calibration(calibration, processing_size);
   // CV_16SC2 + CV_16UC1: OpenCV's fixed-point tables, the fastest form for cv::remap.
-  cv::initUndistortRectifyMap(calibration.K1, calibration.D1, geometry_.R1, geometry_.P1, calibration.image_size,
-                              CV_16SC2, left_map_xy_, left_map_fraction_);
-  cv::initUndistortRectifyMap(calibration.K2, calibration.D2, geometry_.R2, geometry_.P2, calibration.image_size,
-                              CV_16SC2, right_map_xy_, right_map_fraction_);
+  cv::initUndistortRectifyMap(scaled.K1, scaled.D1, geometry_.R1, geometry_.P1, processing_size, CV_16SC2, left_map_xy_,
+                              left_map_fraction_);
+  cv::initUndistortRectifyMap(scaled.K2, scaled.D2, geometry_.R2, geometry_.P2, processing_size, CV_16SC2,
+                              right_map_xy_, right_map_fraction_);
 }
 
 void Rectifier::rectify(const cv::Mat& left, const cv::Mat& right, cv::Mat& left_rectified,
@@ -56,6 +104,19 @@ void Rectifier::rectify(const cv::Mat& left, const cv::Mat& right, cv::Mat& left
 void Rectifier::rectify_left(const cv::Mat& left, cv::Mat& left_rectified) const {
   SMC_CHECK(left.size() == geometry_.image_size, "left image " << left.size() << " vs " << geometry_.image_size);
   cv::remap(left, left_rectified, left_map_xy_, left_map_fraction_, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+}
+
+}  // namespace smc::stereo
+
+namespace smc::stereo {
+
+void Rectifier::rectify_right_region(const cv::Mat& right, const cv::Rect& region, cv::Mat& right_rectified) const {
+  SMC_CHECK(right.size() == geometry_.image_size, "right image " << right.size() << " vs " << geometry_.image_size);
+  right_rectified.create(geometry_.image_size, right.type());
+  const cv::Rect inside = region & cv::Rect(0, 0, right.cols, right.rows);
+  if (inside.empty()) return;
+  cv::Mat target = right_rectified(inside);  // a view: remap writes into the full image
+  cv::remap(right, target, right_map_xy_(inside), right_map_fraction_(inside), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
 }
 
 }  // namespace smc::stereo

@@ -2,7 +2,10 @@
 // calibration with cv::stereoRectify (CALIB_ZERO_DISPARITY, alpha 0: every rectified pixel is valid, same
 // size as the input), and fixed-point remap tables for both eyes. The rectified left camera frame
 // (x right, y down, z forward, metres) and rectified left pixels are the frames of the ground truth and
-// of every result (DESIGN section 3). Thread-safety: immutable after construction, safe from any thread.
+// of every result (DESIGN section 3). A Rectifier may work at a processing size other than the calibration's
+// (issue 7): the geometry is then the calibration's rectified geometry scaled to it (scaled_geometry), so that a
+// processing pixel maps back to a camera-size rectified pixel by the same scale. Thread-safety: immutable after
+// construction, safe from any thread.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -32,15 +35,26 @@ struct RectifiedGeometry {
 };
 
 RectifiedGeometry compute_rectified_geometry(const StereoCalibration& calibration);
+// The rectified geometry of an image resampled from the calibration's size to `size`: pixel centres map as
+// u' = (u + 0.5) * size.width / image_size.width - 0.5 (likewise v), which both cv::resize (INTER_AREA) and a
+// JPEG decoder's DCT scaling follow. Metric quantities (baseline, rotations) are unchanged.
+RectifiedGeometry scaled_geometry(const RectifiedGeometry& geometry, cv::Size size);
+// The calibration of the same rig seen at `size` (camera matrices scaled as above, distortion unchanged).
+StereoCalibration scaled_calibration(const StereoCalibration& calibration, cv::Size size);
 
 class Rectifier {
  public:
   explicit Rectifier(const StereoCalibration& calibration);
+  // Rectifies images of processing_size (the camera's images resampled to it) into scaled_geometry().
+  Rectifier(const StereoCalibration& calibration, cv::Size processing_size);
 
   const RectifiedGeometry& geometry() const { return geometry_; }
   // Remaps one captured pair into the rectified frames; outputs are reused when already allocated.
   void rectify(const cv::Mat& left, const cv::Mat& right, cv::Mat& left_rectified, cv::Mat& right_rectified) const;
   void rectify_left(const cv::Mat& left, cv::Mat& left_rectified) const;
+  // Remaps only the pixels of region (clipped to the image) of the right eye, for region-of-interest stereo;
+  // right_rectified is allocated at the image size when it is not, and left as it is outside the region.
+  void rectify_right_region(const cv::Mat& right, const cv::Rect& region, cv::Mat& right_rectified) const;
 
  private:
   RectifiedGeometry geometry_;

@@ -4,6 +4,11 @@
 #include "core/validation.h"
 
 namespace smc::stereo {
+namespace {
+
+constexpr int kMinProcessSide = 64, kMaxProcessSide = 8192;
+
+}  // namespace
 
 std::vector<std::string> StereoOptions::validate() const {
   core::Validator v("stereo");
@@ -18,6 +23,11 @@ std::vector<std::string> StereoOptions::validate() const {
   v.in_range("speckle_range", speckle_range, 0, 64);
   v.in_range("roi_radius_px", roi_radius_px, 0, 64);
   v.in_range("roi_max_radius_px", roi_max_radius_px, roi_radius_px, 128);
+  v.in_range("roi_margin_px", roi_margin_px, 0, 1024);
+  if (process_width != 0 || process_height != 0) {  // 0 x 0 is the camera's size
+    v.in_range("process_width", process_width, kMinProcessSide, kMaxProcessSide);
+    v.in_range("process_height", process_height, kMinProcessSide, kMaxProcessSide);
+  }
   return v.take();
 }
 

@@ -3,6 +3,8 @@
 // Thread-safety: a value.
 #pragma once
 
+#include <opencv2/core/types.hpp>
+
 #include <string>
 #include <vector>
 
@@ -22,6 +24,21 @@ struct StereoOptions {
   int speckle_range = 2;          // max disparity difference (pixels) inside one surface component
   int roi_radius_px = 4;          // ROI half size for the depth look-up (report 3.3, "Individual Coordinates")
   int roi_max_radius_px = 12;     // the ROI grows up to this half size before falling back to the body depth
+  // Issue 7: match only where the segmentation reads disparity (around the motion, the tracked person and, on
+  // the frames the floor is refitted, the floor's rows); the full frame when the disparity preview is watched.
+  // false: the full frame on every frame, as the report's system did.
+  bool region_of_interest = true;
+  // The regions: the boxes of the motion and of the remembered person grown by roi_margin_px, or (with
+  // roi_search_window) the segmenter's whole search windows, which keeps every result identical to full-frame
+  // stereo; without it, only disparities far from the person (which the search window could still reach) differ.
+  int roi_margin_px = 32;
+  bool roi_search_window = false;
+  // Issue 7: the size images are rectified, matched and segmented at (the camera's images resampled to it, the
+  // calibration scaled accordingly); results are reported in the camera's rectified pixels. 0 x 0: the camera's.
+  int process_width = 0;
+  int process_height = 0;
+
+  cv::Size process_size() const { return {process_width, process_height}; }
 
   std::vector<std::string> validate() const;
 };

@@ -67,7 +67,7 @@ void SessionSummaryBuilder::add(const SummaryFrame& frame) {
   last_time_s_ = frame.time_s;
   ++frames_;
   last_level_ = frame.has_person ? std::clamp(frame.model_level, 0, core::kMaxModelLevel) : 0;
-  if (last_level_ == core::kMaxModelLevel) ++full_model_frames_;
+  if (last_level_ >= core::kReportModelLevel) ++full_model_frames_;  // level 5, or 6 which contains it
   peaks_.add(frame.has_person ? frame.cyclic_area_px : std::numeric_limits<double>::quiet_NaN());
   if (!frame.has_person) {
     last_track_point_.reset();

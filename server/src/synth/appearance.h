@@ -4,7 +4,8 @@
 // come from the seed. Every pattern is band-limited by the pixel footprint (octaves and stripes finer than a
 // pixel at that distance fade out, lines are box-filtered), so nothing aliases at any image size. Textures
 // are evaluated in each body part's own frame, so they move with the body and give stereo matching dense,
-// consistent texture. Lambertian shading with one directional light plus ambient. Thread-safety: immutable
+// consistent texture. Lambertian shading with one directional light plus ambient (optionally casting the
+// person's shadow on the floor, see Renderer). Thread-safety: immutable
 // values and stateless functions.
 #pragma once
 
@@ -65,6 +66,11 @@ struct Lighting {
   cv::Vec3d to_light = normalized(cv::Vec3d(-0.35, -1.0, -0.55));  // from above, front left
   double ambient = 0.42;
   double diffuse = 0.68;
+  // With floor_shadows the person blocks the directional light from the floor (the shadow scenario): the
+  // light is a disc of this angular radius, so the shadow is sharp where the feet touch the floor and its
+  // penumbra widens with the height of what casts it.
+  bool floor_shadows = false;
+  double light_radius_rad = 0.0;
 
   cv::Vec3d shade(const cv::Vec3d& albedo, const cv::Vec3d& normal) const {
     const double lambert = std::max(0.0, normal.dot(to_light));

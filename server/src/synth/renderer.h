@@ -3,7 +3,10 @@
 // intersected with the room, the moving prop and the person's primitives, shaded with Lambertian light and
 // band-limited procedural textures. The static room is rendered once per camera and cached with its depth;
 // per frame only rays that reach the bounding sphere of the person or the prop are traced again, and inside
-// it each primitive's own bounding sphere culls it first. Rows are rendered with cv::parallel_for_; every
+// it each primitive's own bounding sphere culls it first. With Lighting::floor_shadows, floor pixels whose
+// ray toward the light passes near the person are darkened by the fraction of a fixed pattern of rays over the
+// light's disc that the person blocks (ambient light only where all are blocked), so the shadow lies on the
+// floor consistently in both cameras and moves with the body. Rows are rendered with cv::parallel_for_; every
 // pixel is a pure function of its inputs, so the output does not depend on the thread count.
 // Thread-safety: immutable after construction; render() may be called from several threads.
 #pragma once
@@ -12,6 +15,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "synth/appearance.h"
 #include "synth/body_model.h"
@@ -39,12 +43,16 @@ class Renderer {
 
   const RigCamera& camera(int index) const { return eyes_.at(static_cast<std::size_t>(index)).camera; }
 
+  // Fraction (0..1) of the light's disc that the person hides from a floor point; 0 without floor shadows.
+  double shadow_fraction(const cv::Vec3d& floor_point, const PosedBody& body) const;
+
  private:
   struct Eye {
     RigCamera camera;
     cv::Mat rays;          // CV_32FC3 unit world directions
     cv::Mat background;    // CV_32FC3 radiance of the empty room at light gain 1
     cv::Mat background_t;  // CV_32F distance to the room surface
+    cv::Mat on_floor;      // CV_8U: 1 where the room surface is the floor
   };
   void render_background(Eye& eye) const;
   cv::Vec3d shade_body(const Ray& ray, const SurfaceHit& hit, const PosedBody& body, double focal_px) const;
@@ -54,6 +62,8 @@ class Renderer {
   RoomAppearance room_appearance_;
   BodyAppearance body_appearance_;
   Lighting lighting_;
+  std::vector<cv::Vec3d> shadow_rays_;  // unit directions over the light's disc (floor_shadows only)
+  double shadow_keep_ = 1.0;            // radiance kept where the floor is fully shadowed (ambient share)
   std::array<Eye, 2> eyes_;
 };
 

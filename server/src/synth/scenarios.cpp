@@ -15,7 +15,10 @@ constexpr double kDeg = kPi / 180.0;
 constexpr double kHalfFovTan = 0.64940759319751;  // tan(33 deg)
 constexpr double kBodyMarginM = 0.45;             // the waist keeps this far inside the edge, so that the stride fits
 
-constexpr std::array<ScenarioEntry, 9> kCatalogue = {{
+// near-wall: the back wall stands this far behind the start of the path; the path closes in on it.
+constexpr double kNearWallStartGapM = 0.6, kNearWallEndGapM = 0.3;
+
+constexpr std::array<ScenarioEntry, 11> kCatalogue = {{
     {"walk-left-right", "walks across the view from left to right at the given distance"},
     {"walk-right-left", "walks across the view from right to left at the given distance"},
     {"walk-toward", "walks straight toward the camera, from 1.7x to 0.8x the distance"},
@@ -25,6 +28,8 @@ constexpr std::array<ScenarioEntry, 9> kCatalogue = {{
     {"stand-wave", "stands facing the camera and waves the right arm"},
     {"clutter", "walks left to right while a box slides by in the background and the light jumps up"},
     {"tour", "the bundled sample: left to right, a diagonal, toward, away, right to left, as a loop (about 12 s)"},
+    {"shadow", "walks left to right under a low lamp on the left that casts a strong soft-edged shadow on the floor"},
+    {"near-wall", "walks left to right close in front of the back wall, from 0.6 m to 0.3 m away from it"},
 }};
 
 // Half the lateral range in which the whole body stays inside the image at depth z.
@@ -42,7 +47,8 @@ constexpr double kWaveHz = 1.6;
 
 std::vector<cv::Point2d> waypoints_of(const std::string& name, double d, double loop_padding_m) {
   const double x = lateral_limit_m(d);
-  if (name == "walk-left-right" || name == "clutter") return {{-x, d}, {x, d}};
+  if (name == "walk-left-right" || name == "clutter" || name == "shadow") return {{-x, d}, {x, d}};
+  if (name == "near-wall") return {{-x, d}, {x, d + kNearWallStartGapM - kNearWallEndGapM}};
   if (name == "walk-right-left") return {{x, d}, {-x, d}};
   if (name == "walk-toward") return {{0.0, 1.7 * d}, {0.0, 0.8 * d}};
   if (name == "walk-away") return {{0.0, 0.8 * d}, {0.0, 1.7 * d}};
@@ -111,6 +117,7 @@ Scenario::Scenario(const std::string& name, double distance_m, double speed_mps,
     path_.emplace(waypoints_of(name, distance_m, padding_m), corner_radius_of(name));
   }
   clutter_ = name == "clutter";
+  if (name == "near-wall") back_wall_z_m_ = distance_m + kNearWallStartGapM;
   duration_s_ = path_->length_m() / speed_mps;
 }
 
@@ -153,6 +160,28 @@ BodyAngles Scenario::angles_at(const PersonState& state, const GaitModel& gait) 
     arm.frontal_bend = w;
   }
   return a;
+}
+
+Room Scenario::room(double floor_y_m) const {
+  Room room;
+  room.floor_y_m = floor_y_m;
+  room.ceiling_y_m = floor_y_m - 3.0;
+  room.back_z_m = back_wall_z_m_;
+  return room;
+}
+
+Lighting Scenario::lighting() const {
+  Lighting light;
+  if (name_ != "shadow") return light;
+  // A lamp low on the left in front of the person (about 47 deg above the floor): the shadow falls to the
+  // right and behind, about 0.9 body heights long, touching the feet; with less ambient light it is a dark
+  // region of the floor, under a third of the lit floor's brightness.
+  light.to_light = normalized(cv::Vec3d(-0.75, -1.0, -0.55));
+  light.ambient = 0.25;
+  light.diffuse = 0.85;
+  light.floor_shadows = true;
+  light.light_radius_rad = 4.0 * kDeg;
+  return light;
 }
 
 SceneState Scenario::scene_at(double t_s) const {

@@ -1,5 +1,7 @@
 // The scenarios of the synthetic walker (DESIGN sections 2 and 6): timed waypoint paths walked at the given
-// speed, or standing and waving, plus the clutter scenario's moving prop and illumination change. Paths are
+// speed, or standing and waving, plus the clutter scenario's moving prop and illumination change, and the two
+// segmentation failure cases of report 5.1: a low lamp casting the person's strong shadow on the floor
+// (shadow) and a pass close in front of the back wall (near-wall), each with its own room and light. Paths are
 // laid out in the level left camera frame (x right, z forward) and scale with the person's distance d:
 // lateral passes keep the whole body, stride included, inside the image (|x| <= d tan 33 deg - 0.45 m), passes toward
 // or away from the camera stay between 0.8 d and 1.7 d (2.8 m .. 6 m at the default 3.5 m). Thread-safety: immutable
@@ -48,6 +50,10 @@ class Scenario {
   // t_s within [0, duration_s()]; the gait supplies phase and the progression offset of the pelvis.
   PersonState person_at(double t_s, const GaitModel& gait) const;
   SceneState scene_at(double t_s) const;
+  // The room (near-wall brings the back wall up behind the path) and the light (shadow: a low lamp whose
+  // light the person blocks from the floor) the scenario is rendered in.
+  Room room(double floor_y_m) const;
+  Lighting lighting() const;
   // The joint angles of a state: the gait's when walking, standing (and waving) otherwise.
   BodyAngles angles_at(const PersonState& state, const GaitModel& gait) const;
 
@@ -58,6 +64,7 @@ class Scenario {
   cv::Point2d stand_position_xz_;
   bool waves_ = false;
   bool clutter_ = false;
+  double back_wall_z_m_ = Room{}.back_z_m;
   double duration_s_ = 0.0;
 };
 

@@ -62,7 +62,8 @@ struct SyntheticSource::Impl {
         scenario(o.scenario, o.distance_m, o.speed_mps, gait.stride_m()),
         rig(make_stereo_rig(o.size)),
         geometry(stereo::compute_rectified_geometry(rig.calibration)),
-        renderer(rig, Room{rig.floor_y_m}, room_appearance_from_seed(o.seed), body_appearance_from_seed(o.seed)) {
+        renderer(rig, scenario.room(rig.floor_y_m), room_appearance_from_seed(o.seed),
+                 body_appearance_from_seed(o.seed), scenario.lighting()) {
     natural_frames = std::max<std::int64_t>(1, std::llround(scenario.duration_s() * o.fps));
     frame_count = o.frames > 0 ? o.frames : natural_frames;
   }

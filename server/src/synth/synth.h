@@ -28,7 +28,8 @@ struct ScenarioInfo {
   std::string description;
 };
 
-// walk-left-right, walk-right-left, walk-toward, walk-away, walk-diagonal, turn, stand-wave, clutter, tour.
+// walk-left-right, walk-right-left, walk-toward, walk-away, walk-diagonal, turn, stand-wave, clutter, tour,
+// shadow, near-wall.
 std::vector<ScenarioInfo> list_scenarios();
 
 struct SynthOptions {

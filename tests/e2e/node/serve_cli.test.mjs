@@ -10,8 +10,8 @@ function serve(args) {
 
 test('bad sources and listen addresses exit 2 naming them', () => {
   const cases = [
-    [['--source', 'uvc'], /--source "uvc": live cameras \(uvc, v4l2\) are not supported yet/],
-    [['--source', 'v4l2:/dev/video0'], /not supported yet/],
+    [['--source', 'uvc'], /--calibration FILE is required with --source uvc/],
+    [['--source', 'uvc:12'], /VID:PID/],
     [['--source', 'camera:1'], /unknown source kind "camera"/],
     [['--source', 'recording:/nonexistent/rec'], /\/nonexistent\/rec/],
     [['--source', 'synthetic:moonwalk'], /moonwalk/],

@@ -20,7 +20,7 @@ class TickSource final : public capture::StereoSource {
  public:
   capture::SourceInfo info() const override { return {"test:ticks", 100.0, {16, 12}, 0}; }
   std::optional<core::StereoFrame> next() override {
-    core::StereoFrame frame{index_, static_cast<double>(index_) / 100.0, cv::Mat(12, 16, CV_8U, cv::Scalar(0)), {}};
+    core::StereoFrame frame{index_, static_cast<double>(index_) / 100.0, cv::Mat(12, 16, CV_8U, cv::Scalar(0)), {}, {}};
     frame.right = frame.left;
     ++index_;
     return frame;

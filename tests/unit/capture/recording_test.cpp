@@ -81,7 +81,7 @@ TEST_F(RecordingFolder, NonUniformTimestampsAreWrittenAndReadBack) {
 
 TEST_F(RecordingFolder, LoopingKeepsTimeIncreasing) {
   write_recording(3, false);
-  RecordingSource source(folder_, {DecodeMode::kGray, true});
+  RecordingSource source(folder_, {DecodeMode::kGray, true, {}});
   double last_time = -1;
   for (int i = 0; i < 8; ++i) {
     const std::optional<core::StereoFrame> frame = source.next();

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/direction.h"
 
 namespace smc::core {
@@ -34,7 +36,7 @@ TEST(Keypoints, LevelFiveHasFiveBonesOfTheReportPlusTheNeckSplit) {
   EXPECT_EQ(bones_of_level(5).size(), 6u);
   EXPECT_EQ(keypoints_of_level(5).size(), 7u);
   EXPECT_TRUE(bones_of_level(0).empty());
-  EXPECT_TRUE(bones_of_level(6).empty());
+  EXPECT_TRUE(bones_of_level(kMaxModelLevel + 1).empty());
   for (int level = 1; level <= kMaxModelLevel; ++level) {
     const auto points = keypoints_of_level(level);
     for (const Bone& bone : bones_of_level(level)) {
@@ -42,6 +44,29 @@ TEST(Keypoints, LevelFiveHasFiveBonesOfTheReportPlusTheNeckSplit) {
       EXPECT_NE(std::find(points.begin(), points.end(), bone.to), points.end()) << level;
     }
   }
+}
+
+TEST(Keypoints, LevelSixAddsKneesShouldersAndHandsToLevelFive) {
+  EXPECT_EQ(kMaxModelLevel, 6);
+  const auto five = keypoints_of_level(5);
+  const auto six = keypoints_of_level(6);
+  EXPECT_EQ(six.size(), static_cast<std::size_t>(kJointCount));  // every named joint
+  for (const Keypoint k : five) EXPECT_NE(std::find(six.begin(), six.end(), k), six.end()) << name_of(k);
+  for (int i = 0; i < kJointCount; ++i) {
+    EXPECT_NE(std::find(six.begin(), six.end(), static_cast<Keypoint>(i)), six.end()) << i;
+  }
+  // Each leg runs hip-knee-foot, each arm neck-shoulder-hand; the trunk bones are level 5's.
+  const auto has_bone = [](int level, Keypoint from, Keypoint to) {
+    const auto bones = bones_of_level(level);
+    return std::any_of(bones.begin(), bones.end(), [&](const Bone& b) { return b.from == from && b.to == to; });
+  };
+  EXPECT_TRUE(has_bone(6, Keypoint::kHipLeft, Keypoint::kKneeLeft));
+  EXPECT_TRUE(has_bone(6, Keypoint::kKneeRight, Keypoint::kFootRight));
+  EXPECT_TRUE(has_bone(6, Keypoint::kNeck, Keypoint::kShoulderLeft));
+  EXPECT_TRUE(has_bone(6, Keypoint::kShoulderRight, Keypoint::kHandRight));
+  EXPECT_FALSE(has_bone(6, Keypoint::kHipLeft, Keypoint::kFootLeft));
+  EXPECT_TRUE(has_bone(6, Keypoint::kWaist, Keypoint::kNeck));
+  EXPECT_EQ(bones_of_level(6).size(), 12u);
 }
 
 TEST(Direction, NamesRoundTrip) {

@@ -56,7 +56,7 @@ TEST(Config, RefusalsNameTheField) {
   EXPECT_EQ(patch_error({{"camera", {}}}), "unknown configuration section \"camera\"");
   EXPECT_EQ(patch_error({{"stereo", {{"matcher", "census"}}}}),
             "stereo.matcher must be \"bm\" or \"sgbm\", got \"census\"");
-  EXPECT_EQ(patch_error({{"pose", {{"model_level", 9}}}}), "pose.model_level must be in [0, 5], got 9");
+  EXPECT_EQ(patch_error({{"pose", {{"model_level", 9}}}}), "pose.model_level must be in [0, 6], got 9");
   EXPECT_EQ(patch_error(nlohmann::json::array()), "configuration must be a JSON object, got []");
 }
 

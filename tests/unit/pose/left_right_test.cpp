@@ -52,5 +52,78 @@ TEST(FartherCandidate, SmallerDisparityIsFarther) {
   EXPECT_EQ(farther_candidate(empty, {100, 100}, {220, 100}, 3), kUnknownSide);
 }
 
+TEST(SideVote, StrengthGrowsWithTheEvidence) {
+  // Lateral: the depth difference decides; none means no strength (a guess).
+  EXPECT_EQ(side_vote(Direction::kLeftToRight, 0.5, 10, 100).left, 0);  // candidate 1 nearer: 0 farther = left
+  EXPECT_EQ(side_vote(Direction::kRightToLeft, 0.5, 10, 100).left, 1);
+  EXPECT_GT(side_vote(Direction::kLeftToRight, 0.8, 10, 100).strength,
+            side_vote(Direction::kLeftToRight, 0.1, 10, 100).strength);
+  EXPECT_EQ(side_vote(Direction::kLeftToRight, core::kNaN, 10, 100).strength, 0.0);
+  // Facing: the image separation decides the strength.
+  EXPECT_EQ(side_vote(Direction::kBackToFront, core::kNaN, 20, 100).left, 1);
+  EXPECT_GT(side_vote(Direction::kBackToFront, core::kNaN, 20, 100).strength,
+            side_vote(Direction::kBackToFront, core::kNaN, 2, 100).strength);
+}
+
+// Side view, walking right: the feet take turns in front (the stance foot stays, the swing foot passes it).
+// Each candidate pair is sorted by x, so the index of a foot changes whenever they cross.
+struct Stride {
+  std::array<cv::Point2d, 2> feet;  // [0] the person's left, [1] the right
+};
+
+Stride stride_at(int frame) {
+  // Period of 30 frames; each foot swings 40 px forward over half a period while the other stands.
+  const int period = 30, half = period / 2;
+  const int cycle = frame / period, phase = frame % period;
+  const double left_base = 40.0 * 2 * cycle, right_base = 40.0 * (2 * cycle + 1) - 40.0;
+  double left = left_base, right = right_base;
+  if (phase < half) {
+    left = left_base + 80.0 * phase / half;  // left swings from behind to in front
+    right = right_base + 40.0;
+  } else {
+    left = left_base + 80.0;
+    right = right_base + 40.0 + 80.0 * (phase - half) / half;
+  }
+  return {{cv::Point2d(100 + left, 200), cv::Point2d(100 + right, 200)}};
+}
+
+TEST(SideKeeper, KeepsTheSidesThroughCrossingsAgainstNoisyEvidence) {
+  SideKeeper keeper;
+  int swaps = 0, frames_apart = 0;
+  for (int frame = 0; frame < 120; ++frame) {
+    const Stride s = stride_at(frame);
+    std::array<cv::Point2d, 2> candidates = s.feet;
+    const int true_left = candidates[0].x <= candidates[1].x ? 0 : 1;
+    if (true_left == 1) std::swap(candidates[0], candidates[1]);
+    // The frame's evidence is wrong every fourth frame (the soles blend into the floor), with full strength.
+    SideVote vote{true_left, 0.6};
+    if (frame % 4 == 3) vote.left = 1 - true_left;
+    if (frame == 0) vote = SideVote{true_left, 1.0};
+    const int left = keeper.assign(candidates, vote, true, 120.0);
+    // Where the feet are crossing either label is as good; apart, a swap is an error of a stride length.
+    const bool apart = std::abs(candidates[1].x - candidates[0].x) > 0.2 * 120.0;
+    if (apart && left != true_left) ++swaps;
+    if (apart) ++frames_apart;
+  }
+  EXPECT_GT(frames_apart, 30);
+  EXPECT_EQ(swaps, 0);  // the frame's rule alone is wrong in a quarter of them
+}
+
+TEST(SideKeeper, SwapsWhenTheEvidenceKeepsDisagreeing) {
+  SideKeeper keeper;
+  const std::array<cv::Point2d, 2> candidates = {cv::Point2d(100, 200), cv::Point2d(130, 200)};
+  EXPECT_EQ(keeper.assign(candidates, SideVote{1, 1.0}, true, 120.0), 1);
+  // A single contrary frame does not swap; a run of contrary evidence does.
+  EXPECT_EQ(keeper.assign(candidates, SideVote{0, 0.6}, true, 120.0), 1);
+  EXPECT_EQ(keeper.assign(candidates, SideVote{0, 0.6}, true, 120.0), 0);
+}
+
+TEST(SideKeeper, FacingTheCameraFollowsTheImageOrder) {
+  SideKeeper keeper;
+  const std::array<cv::Point2d, 2> candidates = {cv::Point2d(100, 200), cv::Point2d(130, 200)};
+  EXPECT_EQ(keeper.assign(candidates, SideVote{1, 0.2}, false, 120.0), 1);
+  EXPECT_EQ(keeper.assign(candidates, SideVote{0, 0.2}, false, 120.0), 0);
+}
+
 }  // namespace
 }  // namespace smc::pose

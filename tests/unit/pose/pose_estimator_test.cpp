@@ -27,7 +27,10 @@ class PoseFixture : public ::testing::Test {
     person_ = segment::silhouette_from_mask(mask, kPersonPx, geometry_);
     if (disparity_.empty()) disparity_ = test::constant_disparity(geometry_.image_size, kPersonPx);
     depth_.emplace(disparity_, geometry_, stereo::StereoOptions{}, person_.mask);
-    return PoseEstimator(options).estimate(person_, *depth_, direction);
+    // Hand-made silhouettes keep their soles (no floor was removed): the feet stay where they are drawn.
+    PoseOptions hand_made = options;
+    hand_made.foot_drop_ratio = 0.0;
+    return PoseEstimator(hand_made).estimate(person_, *depth_, direction);
   }
 
   PoseOptions forced(int level) const {

@@ -16,6 +16,8 @@
 #include "stereo/calibration.h"
 #include "stereo/matcher.h"
 #include "synth/body_model.h"
+#include "synth/gait.h"
+#include "synth/scenarios.h"
 #include "synth/stereo_rig.h"
 
 namespace smc::synth {
@@ -104,7 +106,7 @@ TEST(SynthOptions, UnknownScenarioListsTheKnownOnes) {
     FAIL() << "expected InputError";
   } catch (const core::InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("synth.scenario must be one of walk-left-right, walk-right-left"));
-    EXPECT_THAT(e.what(), HasSubstr("tour, got \"moonwalk\""));
+    EXPECT_THAT(e.what(), HasSubstr("tour, shadow, near-wall, got \"moonwalk\""));
   }
   EXPECT_THROW(generate_recording(o, std::filesystem::temp_directory_path() / "smc_never"), core::InputError);
 }
@@ -115,8 +117,9 @@ TEST(Scenarios, ListHasTheNamesOfTheIssue) {
     names.push_back(s.name);
     EXPECT_FALSE(s.description.empty());
   }
-  EXPECT_THAT(names, ::testing::ElementsAre("walk-left-right", "walk-right-left", "walk-toward", "walk-away",
-                                            "walk-diagonal", "turn", "stand-wave", "clutter", "tour"));
+  EXPECT_THAT(names,
+              ::testing::ElementsAre("walk-left-right", "walk-right-left", "walk-toward", "walk-away", "walk-diagonal",
+                                     "turn", "stand-wave", "clutter", "tour", "shadow", "near-wall"));
 }
 
 TEST(Scenarios, EveryScenarioRendersThreeSmallFrames) {
@@ -389,6 +392,59 @@ TEST(SyntheticSource, IlluminationJumpsInTheClutterScenario) {
   const double after = cv::mean(source.render(n / 2 + 2).left)[1];
   EXPECT_GT(after, 1.2 * before);
   EXPECT_GT(cv::countNonZero(source.left_labels() == kPropLabel), 20);  // the moving box is in view
+}
+
+// Mean grey level of the left image over the pixels of a mask.
+double mean_grey(const cv::Mat& bgr, const cv::Mat& mask) {
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  return cv::mean(grey, mask)[0];
+}
+
+TEST(SyntheticSource, ShadowDarkensTheFloorBesideTheFeetInBothCameras) {
+  // The shadow scenario's floor next to the feet (on the side away from the lamp, image right) is much darker
+  // than with no person there; the shadow is background (label 0), not part of the person.
+  SyntheticSource shadow(small_options("shadow", 0, {320, 240}));
+  const std::int64_t middle = shadow.natural_frames() / 2;
+  const core::StereoFrame frame = shadow.render(middle);
+  const cv::Mat labels = shadow.left_labels().clone();
+  const cv::Rect person = cv::boundingRect(labels > 0);
+  // A strip of floor just right of the person's lowest rows.
+  const cv::Rect strip(person.x + person.width + 2, person.y + person.height - 8, 25, 6);
+  ASSERT_TRUE((strip & cv::Rect(0, 0, 320, 240)) == strip);
+  const cv::Mat strip_mask = cv::Mat::zeros(labels.size(), CV_8U);
+  strip_mask(strip).setTo(255);
+  EXPECT_EQ(cv::countNonZero(labels(strip)), 0);
+  // The same floor a few seconds later, when the person is far away from it, is lit.
+  const core::StereoFrame later = shadow.render(shadow.natural_frames() - 1);
+  const double shadowed = mean_grey(frame.left, strip_mask), lit = mean_grey(later.left, strip_mask);
+  EXPECT_LT(shadowed, 0.6 * lit) << shadowed << " " << lit;
+  // The right camera sees it too, a few pixels to the left (the disparity of the floor there).
+  const cv::Rect right_strip = strip - cv::Point(8, 0);
+  const cv::Mat right_mask = cv::Mat::zeros(labels.size(), CV_8U);
+  right_mask(right_strip).setTo(255);
+  EXPECT_LT(mean_grey(frame.right, right_mask), 0.7 * mean_grey(later.right, right_mask));
+  // Other scenarios cast no shadow: the same strip is as bright with the person there as without.
+  SyntheticSource plain(small_options("walk-left-right", 0, {320, 240}));
+  const double plain_near = mean_grey(plain.render(middle).left, strip_mask);
+  const double plain_far = mean_grey(plain.render(plain.natural_frames() - 1).left, strip_mask);
+  EXPECT_GT(plain_near, 0.85 * plain_far);
+}
+
+TEST(Scenarios, NearWallWalksBetweenPointSixAndPointThreeMetresFromTheBackWall) {
+  const Scenario near_wall("near-wall", 3.5, 1.3);
+  const Room room = near_wall.room(kCameraHeightM);
+  EXPECT_NEAR(room.back_z_m, 3.5 + 0.6, 1e-12);
+  EXPECT_DOUBLE_EQ(Scenario("walk-left-right", 3.5, 1.3).room(kCameraHeightM).back_z_m, Room{}.back_z_m);
+  const GaitModel gait(make_body_shape(1.75, 1.0), 1.3);
+  const double start_gap = room.back_z_m - near_wall.person_at(0.0, gait).position_xz.y;
+  const double end_gap = room.back_z_m - near_wall.person_at(near_wall.duration_s(), gait).position_xz.y;
+  EXPECT_NEAR(start_gap, 0.6, 0.02);
+  EXPECT_NEAR(end_gap, 0.3, 0.02);
+  // The person is in view in front of the wall.
+  SyntheticSource source(small_options("near-wall", 0, {160, 120}));
+  source.render(source.natural_frames() / 2);
+  EXPECT_GT(cv::countNonZero(source.left_labels()), 50);
 }
 
 }  // namespace

@@ -1,0 +1,181 @@
+#include "pose/joint_tracker.h"
+
+#include <cmath>
+
+#include "core/check.h"
+#include "core/validation.h"
+
+namespace smc::pose {
+namespace {
+
+using core::Keypoint;
+using core::TrackState;
+
+constexpr int kState = 6, kMeasure = 3;
+constexpr double kInitialSpeedSigmaMps = 1.5;  // velocity uncertainty of a new track (walking pace)
+
+bool is_limb(Keypoint k) {
+  switch (k) {
+    case Keypoint::kKneeLeft:
+    case Keypoint::kKneeRight:
+    case Keypoint::kFootLeft:
+    case Keypoint::kFootRight:
+    case Keypoint::kHandLeft:
+    case Keypoint::kHandRight:
+      return true;
+    default:
+      return false;
+  }
+}
+
+cv::Point3d position_of(const cv::Mat& state) {
+  return {state.at<double>(0), state.at<double>(1), state.at<double>(2)};
+}
+
+cv::Point3d velocity_of(const cv::Mat& state) {
+  return {state.at<double>(3), state.at<double>(4), state.at<double>(5)};
+}
+
+cv::Mat as_measurement(const cv::Point3d& p) { return (cv::Mat_<double>(3, 1) << p.x, p.y, p.z); }
+
+}  // namespace
+
+std::vector<std::string> TrackingOptions::validate() const {
+  core::Validator v("tracking");
+  v.in_range("accel_noise_body_mps2", accel_noise_body_mps2, 0.01, 100.0);
+  v.in_range("accel_noise_limb_mps2", accel_noise_limb_mps2, 0.01, 500.0);
+  v.in_range("measurement_noise_xy_m", measurement_noise_xy_m, 0.001, 1.0);
+  v.in_range("measurement_noise_z_m", measurement_noise_z_m, 0.001, 2.0);
+  v.in_range("gate_sigmas", gate_sigmas, 1.0, 100.0);
+  v.in_range("max_rejections", max_rejections, 0, 100);
+  v.in_range("max_coast_frames", max_coast_frames, 0, 100);
+  v.in_range("max_gap_s", max_gap_s, 0.01, 10.0);
+  return v.take();
+}
+
+JointTracker::JointTracker(const TrackingOptions& options, const stereo::RectifiedGeometry& geometry)
+    : options_(options), geometry_(geometry) {
+  const std::vector<std::string> errors = options.validate();
+  SMC_CHECK(errors.empty(), errors.front());
+  const double sxy2 = options.measurement_noise_xy_m * options.measurement_noise_xy_m;
+  const double sz2 = options.measurement_noise_z_m * options.measurement_noise_z_m;
+  measurement_noise_ = (cv::Mat_<double>(3, 3) << sxy2, 0, 0, 0, sxy2, 0, 0, 0, sz2);
+}
+
+void JointTracker::reset() {
+  for (Track& track : tracks_) track.alive = false;
+  has_time_ = false;
+}
+
+void JointTracker::start(Track& track, const cv::Point3d& position_m) const {
+  track.filter.init(kState, kMeasure, 0, CV_64F);
+  track.filter.measurementMatrix = cv::Mat::eye(kMeasure, kState, CV_64F);
+  measurement_noise_.copyTo(track.filter.measurementNoiseCov);
+  track.filter.statePost = (cv::Mat_<double>(kState, 1) << position_m.x, position_m.y, position_m.z, 0, 0, 0);
+  track.filter.errorCovPost = cv::Mat::zeros(kState, kState, CV_64F);
+  measurement_noise_.copyTo(track.filter.errorCovPost(cv::Rect(0, 0, 3, 3)));
+  const double v2 = kInitialSpeedSigmaMps * kInitialSpeedSigmaMps;
+  for (int i = 3; i < kState; ++i) track.filter.errorCovPost.at<double>(i, i) = v2;
+  track.alive = true;
+  track.rejections = 0;
+  track.coasted = 0;
+}
+
+void JointTracker::predict(Track& track, double dt_s, double accel_noise_mps2) const {
+  cv::KalmanFilter& f = track.filter;
+  f.transitionMatrix = cv::Mat::eye(kState, kState, CV_64F);
+  // Discrete white-noise acceleration: per axis q^2 [dt^4/4, dt^3/2; dt^3/2, dt^2].
+  const double q2 = accel_noise_mps2 * accel_noise_mps2;
+  const double pp = q2 * std::pow(dt_s, 4) / 4.0, pv = q2 * std::pow(dt_s, 3) / 2.0, vv = q2 * dt_s * dt_s;
+  f.processNoiseCov = cv::Mat::zeros(kState, kState, CV_64F);
+  for (int i = 0; i < 3; ++i) {
+    f.transitionMatrix.at<double>(i, i + 3) = dt_s;
+    f.processNoiseCov.at<double>(i, i) = pp;
+    f.processNoiseCov.at<double>(i, i + 3) = pv;
+    f.processNoiseCov.at<double>(i + 3, i) = pv;
+    f.processNoiseCov.at<double>(i + 3, i + 3) = vv;
+  }
+  f.predict();
+  // predict() leaves statePost/errorCovPost at the old values; a frame without correction must carry the
+  // prediction forward.
+  f.statePre.copyTo(f.statePost);
+  f.errorCovPre.copyTo(f.errorCovPost);
+}
+
+double JointTracker::innovation_d2(const Track& track, const cv::Point3d& position_m) const {
+  const cv::KalmanFilter& f = track.filter;
+  const cv::Mat innovation = as_measurement(position_m) - f.measurementMatrix * f.statePre;
+  const cv::Mat s = f.measurementMatrix * f.errorCovPre * f.measurementMatrix.t() + f.measurementNoiseCov;
+  const cv::Mat d2 = innovation.t() * s.inv(cv::DECOMP_CHOLESKY) * innovation;
+  return d2.at<double>(0);
+}
+
+void JointTracker::update_joint(Track& track, core::KeypointEstimate& joint, double dt_s, double accel_noise_mps2,
+                                bool gated) const {
+  const bool measured = joint.found && joint.depth != core::DepthSource::kNone;
+  if (measured) {
+    joint.has_measured = true;
+    joint.measured_m = joint.position_m;
+    joint.measured_pixel = joint.pixel;
+  }
+  if (!track.alive) {
+    if (!measured) return;
+    start(track, joint.position_m);
+    joint.track = TrackState::kFiltered;
+    joint.velocity_mps = {};
+    return;
+  }
+  predict(track, dt_s, accel_noise_mps2);
+  if (measured) {
+    const double d2 = innovation_d2(track, joint.position_m);
+    const double gate2 = options_.gate_sigmas * options_.gate_sigmas;
+    if (d2 <= gate2 || !gated) {
+      track.filter.correct(as_measurement(joint.position_m));
+      track.rejections = 0;
+      track.coasted = 0;
+      joint.position_m = position_of(track.filter.statePost);
+      joint.velocity_mps = velocity_of(track.filter.statePost);
+      joint.track = TrackState::kFiltered;
+      joint.confidence *= 1.0 - 0.5 * std::min(1.0, d2 / gate2);  // a measurement near the gate is less certain
+      return;
+    }
+    if (++track.rejections > options_.max_rejections) {
+      // The measurement keeps disagreeing: the track is what is wrong (a missed turn, a swapped side).
+      start(track, joint.position_m);
+      joint.track = TrackState::kFiltered;
+      joint.velocity_mps = {};
+      joint.confidence *= 0.5;
+      return;
+    }
+    joint.track = TrackState::kRejected;
+  } else {
+    if (!gated || ++track.coasted > options_.max_coast_frames) {
+      track.alive = false;
+      return;
+    }
+    joint.track = TrackState::kPredicted;
+    joint.found = true;
+    joint.depth = core::DepthSource::kBodyDepth;
+  }
+  // An outlier or an unmeasured joint: the prediction, less certain the longer it has coasted.
+  joint.position_m = position_of(track.filter.statePost);
+  joint.velocity_mps = velocity_of(track.filter.statePost);
+  if (!measured) joint.pixel = geometry_.project(joint.position_m);
+  const int frames = std::max(track.coasted, track.rejections);
+  joint.confidence = std::min(measured ? joint.confidence : 1.0, 0.6) / (1.0 + frames);
+}
+
+void JointTracker::update(core::Skeleton& skeleton, double time_s) {
+  if (!options_.enabled) return;
+  const double dt_s = has_time_ ? time_s - last_time_s_ : 0.0;
+  if (has_time_ && (dt_s <= 0 || dt_s > options_.max_gap_s)) reset();
+  has_time_ = true;
+  last_time_s_ = time_s;
+  for (int i = 0; i < core::kJointCount; ++i) {
+    const auto k = static_cast<Keypoint>(i);
+    const double q = is_limb(k) ? options_.accel_noise_limb_mps2 : options_.accel_noise_body_mps2;
+    update_joint(tracks_[static_cast<std::size_t>(i)], skeleton[k], dt_s, q, !is_limb(k) || options_.gate_limbs);
+  }
+}
+
+}  // namespace smc::pose

@@ -1,0 +1,76 @@
+// Tracking over time (report 2.2.1, "Kalman Filter"): one OpenCV cv::KalmanFilter per joint in 3D with a
+// constant-velocity model (state x, y, z, vx, vy, vz; white acceleration noise), driven by the frame
+// timestamps. Each frame a joint's 3D measurement is tested against the prediction by its innovation
+// (Mahalanobis distance under S = H P H' + R): within the gate it corrects the track and the joint's
+// position becomes the filtered value (TrackState::kFiltered); beyond the gate it is an outlier and the joint
+// takes the prediction in 3D (kRejected; its pixel stays the measured one, since a depth outlier is the usual
+// cause; after max_rejections outliers in a row the track restarts at the
+// measurement, since then the track, not the measurement, is wrong); a joint not measured (occluded, e.g. a
+// foot behind the other leg) is predicted for up to max_coast_frames (kPredicted), its pixel the projection
+// of the prediction. The measurement is kept in measured_m / measured_pixel. Confidence is scaled down with
+// the innovation and with the frames coasted. Measurement noise is anisotropic: stereo depth (z) is far
+// noisier than the image-plane coordinates.
+// Thread-safety: not thread-safe (keeps the tracks).
+#pragma once
+
+#include <opencv2/video/tracking.hpp>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/result.h"
+#include "stereo/rectification.h"
+
+namespace smc::pose {
+
+struct TrackingOptions {
+  bool enabled = true;
+  double accel_noise_body_mps2 = 3.0;    // white acceleration noise of head, neck, waist, hips, shoulders
+  double accel_noise_limb_mps2 = 25.0;   // of knees, feet and hands (a swinging foot reaches 4 m/s in 0.1 s)
+  double measurement_noise_xy_m = 0.02;  // standard deviation of a joint's x and y measurement
+  double measurement_noise_z_m = 0.08;   // of its depth
+  double gate_sigmas = 4.0;              // innovation beyond this Mahalanobis distance is an outlier
+  int max_rejections = 3;                // outliers in a row after which the track restarts at the measurement
+  int max_coast_frames = 5;              // frames a joint is predicted without a measurement
+  // Knees, feet and hands do not move at constant velocity (a foot stands, then swings): when false they are
+  // filtered, but neither gated nor predicted.
+  bool gate_limbs = false;
+  double max_gap_s = 0.5;  // a longer gap between frames restarts every track
+
+  std::vector<std::string> validate() const;
+};
+
+class JointTracker {
+ public:
+  // geometry projects predicted joints into the image; it must outlive the tracker.
+  JointTracker(const TrackingOptions& options, const stereo::RectifiedGeometry& geometry);
+
+  // Filters the skeleton's joints (not the bone ends of levels 1-3) in place.
+  void update(core::Skeleton& skeleton, double time_s);
+  void reset();
+
+ private:
+  struct Track {
+    bool alive = false;
+    cv::KalmanFilter filter;
+    int rejections = 0;
+    int coasted = 0;
+  };
+
+  void start(Track& track, const cv::Point3d& position_m) const;
+  void predict(Track& track, double dt_s, double accel_noise_mps2) const;
+  // Squared Mahalanobis distance of the measurement's innovation against the predicted state.
+  double innovation_d2(const Track& track, const cv::Point3d& position_m) const;
+  void update_joint(Track& track, core::KeypointEstimate& joint, double dt_s, double accel_noise_mps2,
+                    bool gated) const;
+
+  TrackingOptions options_;
+  const stereo::RectifiedGeometry& geometry_;
+  cv::Mat measurement_noise_;  // R, 3x3
+  std::array<Track, core::kJointCount> tracks_;
+  bool has_time_ = false;
+  double last_time_s_ = 0;
+};
+
+}  // namespace smc::pose

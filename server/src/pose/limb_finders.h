@@ -1,0 +1,75 @@
+// The limb joints of model level 6 (report chapter 6, future work: "estimating other parts of the body such as
+// knees, shoulders and hands"), found on the silhouette mask from the level-5 joints with the same kind of
+// constraints as report 3.4 (image y grows downward; "across" is the body's up direction turned by 90 degrees):
+// - knees: at knee_height_ratio of the body's height above the silhouette's lowest row (the knee joint lies at
+//   0.285 of the height standing and a little higher with the knee bent), where the line from the leg's hip to
+//   its foot crosses that height, moved onto the medial line of the leg's silhouette run across the body there,
+//   or just inside the run's nearer edge when both legs form one wide run;
+// - shoulders: at the neck's height, the silhouette's edges on either side moved inward by the shoulder's
+//   radius (a fraction of the height), which is right seen from the front, the side or in between; an edge
+//   farther than a front view allows is an arm held out and takes the other side's width;
+// - hands: in the band of heights where hanging or swinging hands are, the silhouette's outermost pixel on each
+//   side of the body's axis, moved inward by half a hand's width.
+// Left and right follow the level-5 labels: knees those of their feet, shoulders those of the hips; hands those
+// of the hips seen from the front or back and, seen from the side, opposite to the feet (the arm swings forward
+// with the other side's leg). Thread-safety: stateless functions.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace smc::pose {
+
+struct LimbOptions {
+  double knee_height_ratio = 0.29;        // knee above the lowest row, body heights
+  double max_leg_width_ratio = 0.11;      // a wider run across the knee height holds both legs, body heights
+  double knee_inset_ratio = 0.035;        // knee inside a two-leg run's edge, body heights
+  double shoulder_inset_ratio = 0.04;     // shoulder joint inside the silhouette edge at the neck, body heights
+  double shoulder_max_half_ratio = 0.17;  // a wider half width at the neck is an arm held out, body heights
+  double shoulder_band_ratio = 0.02;      // rows above and below the neck searched for the widest, body heights
+  double hand_top_ratio = 0.22;           // the hand band starts this far below the neck, body heights
+  double hand_bottom_ratio = 0.42;        // and ends this far below it
+  double hand_inset_ratio = 0.025;        // hand centre inside its outermost pixel, body heights
+  double min_hand_reach_ratio = 0.03;     // a hand lies at least this far beside the body's axis, body heights
+
+  // Messages naming field, range and value: "pose.limbs.knee_height_ratio must be in [0.1, 0.5], got 2".
+  std::vector<std::string> validate() const;
+};
+
+// The level-5 model a level-6 search starts from; pairs are (person's left, person's right).
+struct LimbInputs {
+  cv::Point2d waist, neck;
+  std::array<cv::Point2d, 2> hips, feet;
+  double height_px = 0.0;  // the body's extent along its axis
+  bool side_view = false;  // walking parallel to the camera
+};
+
+struct Limbs {
+  std::array<cv::Point2d, 2> knees, shoulders, hands;  // (left, right)
+};
+
+// The knee of one leg, or nullopt when the silhouette has no pixel near the leg at the knee's height.
+// bottom_y: the silhouette's lowest row (the floor under the feet).
+std::optional<cv::Point2d> find_knee(const cv::Mat& mask, const cv::Point2d& hip, const cv::Point2d& foot,
+                                     double bottom_y, const cv::Point2d& up, double height_px,
+                                     const LimbOptions& options);
+
+// The two shoulder joints at the neck, ordered by image position along "across" (index 0 first).
+std::optional<std::array<cv::Point2d, 2>> find_shoulders(const cv::Mat& mask, const cv::Point2d& neck,
+                                                         const cv::Point2d& up, double height_px,
+                                                         const LimbOptions& options);
+
+// The two hands, ordered by image position along "across" (index 0 on the -across side of the axis).
+std::optional<std::array<cv::Point2d, 2>> find_hands(const cv::Mat& mask, const cv::Point2d& neck,
+                                                     const cv::Point2d& waist, const cv::Point2d& up, double height_px,
+                                                     const LimbOptions& options);
+
+// Every limb joint, labelled, with the trunk (waist to neck) as the body's up; nullopt when one of them is not
+// found (the model stays at level 5).
+std::optional<Limbs> find_limbs(const cv::Mat& mask, const LimbInputs& in, const LimbOptions& options);
+
+}  // namespace smc::pose

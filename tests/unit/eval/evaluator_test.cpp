@@ -1,0 +1,195 @@
+// The evaluator's statistics on hand-made results and ground truth: pixel, normalised and 3D errors, the frames
+// more than 20 px off, the left/right swap rate of the feet, pooling reports of several recordings, the
+// scenario named by recording.json, and the JSON and text layouts.
+#include "eval/evaluator.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace smc::eval {
+namespace {
+
+using core::Keypoint;
+using ::testing::HasSubstr;
+
+const cv::Size kImage(320, 240);
+
+// A person 100 px tall: head centre 90 px above the feet' midpoint (kHeadToFeetFraction 0.9).
+capture::GroundTruthRow truth_row(std::int64_t frame) {
+  capture::GroundTruthRow row;
+  row.frame = frame;
+  row.time_s = frame / 30.0;
+  for (capture::GroundTruthJoint& j : row.joints) {
+    j.pixel = {100, 100};
+    j.position_m = {0.0, 0.0, 3.5};
+    j.visible = true;
+  }
+  row[Keypoint::kHead].pixel = {100, 50};
+  row[Keypoint::kFootLeft].pixel = {90, 140};
+  row[Keypoint::kFootRight].pixel = {110, 140};
+  return row;
+}
+
+core::KeypointEstimate estimate_at(const cv::Point2d& pixel, const cv::Point3d& position_m = {0, 0, 3.5}) {
+  core::KeypointEstimate e;
+  e.found = true;
+  e.pixel = pixel;
+  e.position_m = position_m;
+  e.depth = core::DepthSource::kDirect;
+  return e;
+}
+
+// A frame whose person has the head (offset by head_error px) and both feet (optionally swapped) emitted.
+core::FrameResult result_frame(std::int64_t frame, double head_error_px, bool swap_feet) {
+  const capture::GroundTruthRow t = truth_row(frame);
+  core::FrameResult r;
+  r.index = frame;
+  core::PersonResult person;
+  person.skeleton.model_level = 4;
+  person.skeleton[Keypoint::kHead] =
+      estimate_at(t[Keypoint::kHead].pixel + cv::Point2d(head_error_px, 0), {0.03, 0.0, 3.5});
+  const cv::Point2d left = t[Keypoint::kFootLeft].pixel, right = t[Keypoint::kFootRight].pixel;
+  person.skeleton[Keypoint::kFootLeft] = estimate_at(swap_feet ? right : left);
+  person.skeleton[Keypoint::kFootRight] = estimate_at(swap_feet ? left : right);
+  r.people.push_back(person);
+  return r;
+}
+
+TEST(ErrorStats, MergeEqualsAddingEverything) {
+  ErrorStats a, b, all;
+  for (double v : {1.0, 4.0, 2.0}) {
+    a.add(v);
+    all.add(v);
+  }
+  for (double v : {8.0, 0.5}) {
+    b.add(v);
+    all.add(v);
+  }
+  a.merge(b);
+  EXPECT_EQ(a.count(), all.count());
+  EXPECT_DOUBLE_EQ(a.mean(), all.mean());
+  EXPECT_DOUBLE_EQ(a.min(), 0.5);
+  EXPECT_DOUBLE_EQ(a.max(), 8.0);
+  EXPECT_NEAR(a.stddev(), all.stddev(), 1e-12);
+  ErrorStats empty;
+  empty.merge(ErrorStats{});
+  EXPECT_EQ(empty.count(), 0);
+}
+
+TEST(Score, PixelNormalisedAnd3dErrorsPerJoint) {
+  const std::vector<core::FrameResult> results = {result_frame(0, 5.0, false), result_frame(1, 15.0, false)};
+  const std::vector<capture::GroundTruthRow> truth = {truth_row(0), truth_row(1)};
+  const EvaluationReport report = score(results, truth, kImage, 5);
+  const JointAccuracy& head = report.joints.at("head");
+  EXPECT_DOUBLE_EQ(head.pixel_error.mean(), 10.0);
+  EXPECT_NEAR(head.normalised_error.mean(), 0.10, 1e-12);  // 10 px of a 100 px tall person
+  EXPECT_NEAR(head.position_error.mean(), 30.0, 1e-9);     // mm
+  EXPECT_EQ(head.over_20px, 0);
+  EXPECT_DOUBLE_EQ(head.detection_rate(), 1.0);
+  EXPECT_EQ(report.joints.at("neck").detected, 0);  // never emitted
+  const nlohmann::json j = report.to_json();
+  EXPECT_NEAR(j["joints"]["head"]["mean_norm"].get<double>(), 0.10, 1e-12);
+  EXPECT_NEAR(j["joints"]["head"]["mean_mm"].get<double>(), 30.0, 1e-9);
+  EXPECT_DOUBLE_EQ(j["joints"]["head"]["fraction_over_20px"].get<double>(), 0.0);
+  EXPECT_TRUE(j["joints"]["neck"]["mean_px"].is_null());
+  EXPECT_TRUE(j["joints"]["neck"]["mean_norm"].is_null());
+  EXPECT_TRUE(j["joints"]["neck"]["fraction_over_20px"].is_null());
+}
+
+TEST(Score, CountsJointsAndFramesMoreThan20PxOff) {
+  std::vector<core::FrameResult> results;
+  std::vector<capture::GroundTruthRow> truth;
+  for (int i = 0; i < 4; ++i) {
+    results.push_back(result_frame(i, i == 2 ? 25.0 : 1.0, false));
+    truth.push_back(truth_row(i));
+  }
+  const EvaluationReport report = score(results, truth, kImage, 5);
+  EXPECT_EQ(report.joints.at("head").over_20px, 1);
+  EXPECT_DOUBLE_EQ(report.joints.at("head").over_20px_rate(), 0.25);
+  EXPECT_EQ(report.frames_with_outlier, 1);
+  EXPECT_DOUBLE_EQ(report.outlier_frame_rate(), 0.25);
+  const nlohmann::json j = report.to_json();
+  EXPECT_EQ(j["joints"]["head"]["frames_over_20px"].get<int>(), 1);
+  EXPECT_DOUBLE_EQ(j["joints"]["head"]["fraction_over_20px"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(j["fraction_frames_with_joint_over_20px"].get<double>(), 0.25);
+}
+
+TEST(Score, SwapRateCountsFramesWithBothFeetEmittedAndInsideTheImage) {
+  std::vector<core::FrameResult> results;
+  std::vector<capture::GroundTruthRow> truth;
+  for (int i = 0; i < 6; ++i) {
+    results.push_back(result_frame(i, 1.0, i == 1));  // frame 1 swapped
+    truth.push_back(truth_row(i));
+  }
+  results[4].people.front().skeleton[Keypoint::kFootRight].found = false;  // one foot only: not counted
+  truth[5][Keypoint::kFootLeft].pixel = {90, 260};                         // a true foot below the image
+  results[5] = result_frame(5, 1.0, true);
+  const EvaluationReport report = score(results, truth, kImage, 5);
+  EXPECT_EQ(report.left_right_frames, 4);  // frames 0..3
+  EXPECT_EQ(report.left_right_swaps, 1);
+  EXPECT_DOUBLE_EQ(report.left_right_swap_rate(), 0.25);
+  // Ignoring sides, the swapped frame still fits the truth exactly.
+  EXPECT_NEAR(report.joints.at("foot_1").pixel_error.max(), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(report.to_json()["left_right_swap_rate"].get<double>(), 0.25);
+  EXPECT_EQ(report.to_json()["left_right_frames"].get<int>(), 4);
+}
+
+TEST(Score, SwapRateIsZeroWithoutFramesToCompare) {
+  const EvaluationReport report = score({}, {}, kImage, 5);
+  EXPECT_EQ(report.left_right_frames, 0);
+  EXPECT_DOUBLE_EQ(report.left_right_swap_rate(), 0.0);
+}
+
+TEST(EvaluationReport, MergePoolsFramesAndKeepsACommonScenario) {
+  EvaluationReport a = score({result_frame(0, 4.0, false)}, {truth_row(0)}, kImage, 5);
+  EvaluationReport b = score({result_frame(0, 8.0, true)}, {truth_row(0)}, kImage, 5);
+  a.scenario = b.scenario = "shadow";
+  a.source = "synth shadow seed 3";
+  b.source = "synth shadow seed 4";
+  a.merge(b);
+  EXPECT_EQ(a.recordings, 2);
+  EXPECT_EQ(a.frames, 2);
+  EXPECT_EQ(a.scenario, "shadow");
+  EXPECT_EQ(a.source, "mixed");
+  EXPECT_DOUBLE_EQ(a.joints.at("head").pixel_error.mean(), 6.0);
+  EXPECT_DOUBLE_EQ(a.left_right_swap_rate(), 0.5);
+}
+
+TEST(EvaluationReport, PoolByScenarioGroupsInFirstSeenOrder) {
+  std::vector<EvaluationReport> reports(3, score({result_frame(0, 2.0, false)}, {truth_row(0)}, kImage, 5));
+  reports[0].scenario = "walk-left-right";
+  reports[1].scenario = "near-wall";
+  reports[2].scenario = "walk-left-right";
+  const std::vector<EvaluationReport> pools = pool_by_scenario(reports);
+  ASSERT_EQ(pools.size(), 2u);
+  EXPECT_EQ(pools[0].scenario, "walk-left-right");
+  EXPECT_EQ(pools[0].recordings, 2);
+  EXPECT_EQ(pools[1].scenario, "near-wall");
+  const std::string table = summary_table(pools);
+  EXPECT_THAT(table, HasSubstr("walk-left-right"));
+  EXPECT_THAT(table, HasSubstr("near-wall"));
+  EXPECT_THAT(table, HasSubstr("swap%"));
+}
+
+TEST(ScenarioOf, NamesTheSynthScenarioElseTheFolder) {
+  capture::RecordingInfo info;
+  info.source = "synth near-wall seed 7";
+  EXPECT_EQ(scenario_of(info, "/tmp/x"), "near-wall");
+  info.source = "uvc 1234:5678";
+  EXPECT_EQ(scenario_of(info, "/data/lab-walk"), "lab-walk");
+  EXPECT_EQ(scenario_of(info, "/data/lab-walk/"), "lab-walk");
+}
+
+TEST(EvaluationReport, TableNamesTheScenarioAndTheNewColumns) {
+  EvaluationReport report = score({result_frame(0, 4.0, false)}, {truth_row(0)}, kImage, 5);
+  report.scenario = "shadow";
+  report.source = "synth shadow seed 3";
+  const std::string table = report.to_table();
+  EXPECT_THAT(table, HasSubstr("Scenario shadow (synth shadow seed 3)"));
+  EXPECT_THAT(table, HasSubstr("% height"));
+  EXPECT_THAT(table, HasSubstr(">20 px"));
+  EXPECT_THAT(table, HasSubstr("left/right feet swapped in 0.0 % of 1 frames"));
+}
+
+}  // namespace
+}  // namespace smc::eval
