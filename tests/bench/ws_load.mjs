@@ -6,6 +6,7 @@
 //
 // Usage: node tests/bench/ws_load.mjs [--binary build/server/stereomocap] [--source SPEC] [--clients 50]
 //                                     [--stalled 10] [--seconds 8] [--channel overlay] [--preview-fps 10]
+//                                     [--process-size WxH]
 // The npm packages come from tests/e2e/node (run `npm ci` there first). Only loopback addresses are used.
 import { spawn, spawnSync } from 'node:child_process';
 import fs from 'node:fs';
@@ -29,6 +30,7 @@ const stalledCount = Number(option('stalled', 10));
 const seconds = Number(option('seconds', 8));
 const channel = option('channel', 'overlay');
 const previewFps = Number(option('preview-fps', 10));
+const processSize = option('process-size', '');
 const sleep = (ms) => new Promise((done) => setTimeout(done, ms));
 
 function defaultSource() {
@@ -43,8 +45,9 @@ function defaultSource() {
 
 function startServer(source) {
   const data = fs.mkdtempSync(path.join(os.tmpdir(), 'smc-bench-data-'));
-  const child = spawn(binary, ['serve', '--source', source, '--listen', '127.0.0.1:0', '--data', data],
-                      { stdio: ['ignore', 'pipe', 'ignore'] });
+  const args = ['serve', '--source', source, '--listen', '127.0.0.1:0', '--data', data];
+  if (processSize) args.push('--process-size', processSize);
+  const child = spawn(binary, args, { stdio: ['ignore', 'pipe', 'ignore'] });
   return new Promise((resolve, reject) => {
     let out = '';
     child.on('exit', (code) => reject(new Error(`server exited ${code}`)));

@@ -46,85 +46,86 @@ constexpr Bounds kIssue6 = {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 
 const std::map<std::string, Bounds>& scenario_bounds() {
   static const std::map<std::string, Bounds> bounds = {
       // walk-left-right (on 2026-12-13) head: issue 6 target 2.9; measured 3.39; neck: issue 6 target 2.7;
-      // measured 3.06; waist: issue 6 target 2.8; measured 4.55; hips: issue 6 target 3.7; measured 4.71; feet: issue 6
-      // target 7.0; measured 9.43; feet_lr: issue 6 target 8.0; measured 12.07; knees: issue 6 target 6.0;
-      // measured 11.53; shoulders: issue 6 target 5.0; measured 5.55; hands: issue 6 target 10.0; measured 14.22;
-      // mm_core: issue 6 target 60.0; measured 135.0; mm_feet: issue 6 target 90.0; measured 157.0; swap: issue 6
-      // target 0.03; measured 0.12; detect: issue 6 target 0.95; measured 0.78; outliers: issue 6 target 0.01; measured
-      // 0.445; speed: issue 6 target 0.05; measured 0.215.
-      {"walk-left-right", {3.9, 3.6, 5.2, 5.4, 10.7, 13.7, 13.1, 6.4, 16.1, 154.0, 178.0, 0.17, 0.74, 0.51, 0.25}},
-      // walk-right-left (on 2026-12-13) head: issue 6 target 2.9; measured 3.84; neck: issue 6 target 2.7;
-      // measured 3.63; waist: issue 6 target 2.8; measured 5.39; hips: issue 6 target 3.7; measured 5.94; feet: issue 6
-      // target 7.0; measured 9.55; feet_lr: issue 6 target 8.0; measured 14.04; knees: issue 6 target 6.0;
-      // measured 12.17; shoulders: issue 6 target 5.0; measured 5.98; hands: issue 6 target 10.0; measured 14.86;
-      // mm_core: issue 6 target 60.0; measured 155.0; mm_feet: issue 6 target 90.0; measured 167.0; swap: issue 6
-      // target 0.03; measured 0.209; detect: issue 6 target 0.95; measured 0.886; outliers: issue 6 target 0.01;
-      // measured 0.488; speed: issue 6 target 0.05; measured 0.216.
-      {"walk-right-left", {4.5, 4.2, 6.2, 6.8, 10.8, 15.9, 13.8, 6.8, 16.8, 176.0, 190.0, 0.26, 0.84, 0.55, 0.25}},
-      // walk-toward (on 2026-12-13) head: issue 6 target 2.9; measured 5.16; neck: issue 6 target 2.7; measured 3.61;
-      // hips: issue 6 target 3.7; measured 5.26; feet: issue 6 target 7.0; measured 10.48; feet_lr: issue 6 target 8.0;
-      // measured 10.48; knees: issue 6 target 6.0; measured 10.02; mm_core: issue 6 target 60.0; measured 211.0;
-      // mm_feet: issue 6 target 90.0; measured 303.0; detect: issue 6 target 0.95; measured 0.705; outliers: issue 6
-      // target 0.01; measured 0.188; speed: issue 6 target 0.05; measured 0.339.
-      {"walk-toward", {5.9, 4.2, 2.8, 6.0, 11.9, 11.9, 11.4, 5.0, 10.0, 239.0, 342.0, 0.03, 0.66, 0.25, 0.39}},
-      // walk-away (on 2026-12-13) head: issue 6 target 2.9; measured 5.72; neck: issue 6 target 2.7; measured 4.18;
+      // measured 3.06; waist: issue 6 target 2.8; measured 4.55; hips: issue 6 target 3.7; measured 4.74; feet: issue 6
+      // target 7.0; measured 9.43; feet_lr: issue 6 target 8.0; measured 9.55; knees: issue 6 target 6.0;
+      // measured 10.61; shoulders: issue 6 target 5.0; measured 5.44; hands: issue 6 target 10.0; measured 11.8;
+      // mm_core: issue 6 target 60.0; measured 128.0; mm_feet: issue 6 target 90.0; measured 158.0; swap: issue 6
+      // target 0.03; measured 0.038; detect: issue 6 target 0.95; measured 0.78; outliers: issue 6 target 0.01;
+      // measured 0.384; speed: issue 6 target 0.05; measured 0.231.
+      {"walk-left-right", {3.9, 3.6, 5.2, 5.5, 10.7, 10.8, 12.0, 6.2, 13.4, 146.0, 179.0, 0.09, 0.74, 0.45, 0.27}},
+      // walk-right-left (on 2026-12-13) head: issue 6 target 2.9; measured 3.82; neck: issue 6 target 2.7;
+      // measured 3.6; waist: issue 6 target 2.8; measured 5.39; hips: issue 6 target 3.7; measured 5.95; feet: issue 6
+      // target 7.0; measured 9.55; feet_lr: issue 6 target 8.0; measured 13.16; knees: issue 6 target 6.0;
+      // measured 12.05; shoulders: issue 6 target 5.0; measured 5.89; hands: issue 6 target 10.0; measured 15.53;
+      // mm_core: issue 6 target 60.0; measured 143.0; mm_feet: issue 6 target 90.0; measured 160.0; swap: issue 6
+      // target 0.03; measured 0.178; detect: issue 6 target 0.95; measured 0.886; outliers: issue 6 target 0.01;
+      // measured 0.494; speed: issue 6 target 0.05; measured 0.226.
+      {"walk-right-left", {4.4, 4.2, 6.2, 6.8, 10.8, 14.9, 13.6, 6.7, 17.5, 163.0, 182.0, 0.23, 0.84, 0.56, 0.26}},
+      // walk-toward (on 2026-12-13) head: issue 6 target 2.9; measured 5.21; neck: issue 6 target 2.7; measured 3.63;
+      // hips: issue 6 target 3.7; measured 5.25; feet: issue 6 target 7.0; measured 10.48; feet_lr: issue 6 target 8.0;
+      // measured 10.48; knees: issue 6 target 6.0; measured 10.02; mm_core: issue 6 target 60.0; measured 119.0;
+      // mm_feet: issue 6 target 90.0; measured 346.0; detect: issue 6 target 0.95; measured 0.699; outliers: issue 6
+      // target 0.01; measured 0.188; speed: issue 6 target 0.05; measured 0.275.
+      {"walk-toward", {6.0, 4.2, 2.8, 6.0, 11.9, 11.9, 11.4, 5.0, 10.0, 136.0, 390.0, 0.03, 0.65, 0.25, 0.32}},
+      // walk-away (on 2026-12-13) head: issue 6 target 2.9; measured 5.57; neck: issue 6 target 2.7; measured 4.07;
       // hips: issue 6 target 3.7; measured 5.19; feet: issue 6 target 7.0; measured 8.91; feet_lr: issue 6 target 8.0;
-      // measured 10.39; knees: issue 6 target 6.0; measured 10.79; shoulders: issue 6 target 5.0; measured 7.04; hands:
-      // issue 6 target 10.0; measured 11.77; mm_core: issue 6 target 60.0; measured 186.0; mm_feet: issue 6
-      // target 90.0; measured 317.0; swap: issue 6 target 0.03; measured 0.116; detect: issue 6 target 0.95; measured
-      // 0.945; outliers: issue 6 target 0.01; measured 0.176; speed: issue 6 target 0.05; measured 0.206.
-      {"walk-away", {6.6, 4.8, 2.8, 6.0, 10.1, 11.8, 12.2, 8.0, 13.3, 211.0, 358.0, 0.17, 0.9, 0.24, 0.24}},
-      // walk-diagonal (on 2026-12-13) head: issue 6 target 2.9; measured 3.77; neck: issue 6 target 2.7; measured 3.33;
-      // waist: issue 6 target 2.8; measured 5.27; hips: issue 6 target 3.7; measured 5.74; feet: issue 6 target 7.0;
-      // measured 9.09; feet_lr: issue 6 target 8.0; measured 10.98; knees: issue 6 target 6.0; measured 10.43; hands:
-      // issue 6 target 10.0; measured 25.45; mm_core: issue 6 target 60.0; measured 175.0; mm_feet: issue 6
-      // target 90.0; measured 249.0; swap: issue 6 target 0.03; measured 0.318; outliers: issue 6 target 0.01; measured
-      // 0.862; speed: issue 6 target 0.05; measured 0.246.
-      {"walk-diagonal", {4.4, 3.9, 6.1, 6.6, 10.3, 12.4, 11.8, 5.0, 28.7, 199.0, 281.0, 0.37, 0.95, 0.93, 0.29}},
-      // turn (on 2026-12-13) head: issue 6 target 2.9; measured 3.64; neck: issue 6 target 2.7; measured 3.13; waist:
-      // issue 6 target 2.8; measured 4.73; hips: issue 6 target 3.7; measured 5.16; feet: issue 6 target 7.0;
-      // measured 9.67; feet_lr: issue 6 target 8.0; measured 13.61; knees: issue 6 target 6.0; measured 11.14; hands:
-      // issue 6 target 10.0; measured 13.69; mm_core: issue 6 target 60.0; measured 173.0; mm_feet: issue 6
-      // target 90.0; measured 201.0; swap: issue 6 target 0.03; measured 0.238; detect: issue 6 target 0.95; measured
-      // 0.939; outliers: issue 6 target 0.01; measured 0.501; speed: issue 6 target 0.05; measured 0.236.
-      {"turn", {4.2, 3.7, 5.4, 5.9, 11.0, 15.4, 12.6, 5.0, 15.5, 196.0, 228.0, 0.29, 0.89, 0.57, 0.27}},
-      // stand-wave (on 2026-12-13) head: issue 6 target 2.9; measured 3.12; waist: issue 6 target 2.8; measured 4.51;
-      // hips: issue 6 target 3.7; measured 5.98; feet: issue 6 target 7.0; measured 9.7; feet_lr: issue 6 target 8.0;
-      // measured 9.74; knees: issue 6 target 6.0; measured 16.48; hands: issue 6 target 10.0; measured 34.52; mm_core:
-      // issue 6 target 60.0; measured 131.0; mm_feet: issue 6 target 90.0; measured 181.0; detect: issue 6 target 0.95;
-      // measured 0.811; outliers: issue 6 target 0.01; measured 0.806.
-      {"stand-wave", {3.6, 2.7, 5.2, 6.8, 11.0, 11.1, 18.6, 5.0, 38.8, 149.0, 205.0, 0.03, 0.77, 0.87, 0.05}},
+      // measured 9.51; knees: issue 6 target 6.0; measured 9.93; shoulders: issue 6 target 5.0; measured 5.44; mm_core:
+      // issue 6 target 60.0; measured 136.0; mm_feet: issue 6 target 90.0; measured 299.0; swap: issue 6 target 0.03;
+      // measured 0.043; detect: issue 6 target 0.95; measured 0.918; outliers: issue 6 target 0.01; measured 0.127;
+      // speed: issue 6 target 0.05; measured 0.143.
+      {"walk-away", {6.4, 4.7, 2.8, 6.0, 10.1, 10.8, 11.3, 6.2, 10.0, 155.0, 337.0, 0.1, 0.87, 0.19, 0.17}},
+      // walk-diagonal (on 2026-12-13) head: issue 6 target 2.9; measured 3.75; neck: issue 6 target 2.7; measured 3.32;
+      // waist: issue 6 target 2.8; measured 5.27; hips: issue 6 target 3.7; measured 5.72; feet: issue 6 target 7.0;
+      // measured 9.15; feet_lr: issue 6 target 8.0; measured 10.67; knees: issue 6 target 6.0; measured 9.97; hands:
+      // issue 6 target 10.0; measured 27.5; mm_core: issue 6 target 60.0; measured 127.0; mm_feet: issue 6 target 90.0;
+      // measured 241.0; swap: issue 6 target 0.03; measured 0.323; detect: issue 6 target 0.95; measured 0.912;
+      // outliers: issue 6 target 0.01; measured 0.911; speed: issue 6 target 0.05; measured 0.306.
+      {"walk-diagonal", {4.3, 3.9, 6.1, 6.6, 10.4, 12.1, 11.3, 5.0, 31.0, 145.0, 272.0, 0.38, 0.87, 0.98, 0.35}},
+      // turn (on 2026-12-13) head: issue 6 target 2.9; measured 3.44; neck: issue 6 target 2.7; measured 2.99; waist:
+      // issue 6 target 2.8; measured 4.69; hips: issue 6 target 3.7; measured 5.16; feet: issue 6 target 7.0;
+      // measured 9.65; feet_lr: issue 6 target 8.0; measured 11.04; knees: issue 6 target 6.0; measured 10.23; hands:
+      // issue 6 target 10.0; measured 11.82; mm_core: issue 6 target 60.0; measured 134.0; mm_feet: issue 6
+      // target 90.0; measured 199.0; swap: issue 6 target 0.03; measured 0.127; detect: issue 6 target 0.95; measured
+      // 0.899; outliers: issue 6 target 0.01; measured 0.416; speed: issue 6 target 0.05; measured 0.236.
+      {"turn", {4.0, 3.5, 5.4, 5.9, 11.0, 12.5, 11.6, 5.0, 13.4, 153.0, 225.0, 0.18, 0.85, 0.48, 0.27}},
+      // stand-wave (on 2026-12-13) head: issue 6 target 2.9; measured 3.12; waist: issue 6 target 2.8; measured 4.83;
+      // hips: issue 6 target 3.7; measured 6.08; feet: issue 6 target 7.0; measured 9.69; feet_lr: issue 6 target 8.0;
+      // measured 10.22; knees: issue 6 target 6.0; measured 16.96; shoulders: issue 6 target 5.0; measured 5.31; hands:
+      // issue 6 target 10.0; measured 35.34; mm_core: issue 6 target 60.0; measured 92.0; mm_feet: issue 6 target 90.0;
+      // measured 141.0; swap: issue 6 target 0.03; measured 0.048; detect: issue 6 target 0.95; measured 0.794;
+      // outliers: issue 6 target 0.01; measured 0.829.
+      {"stand-wave", {3.6, 2.7, 5.6, 7.0, 11.0, 11.6, 19.1, 6.1, 39.7, 106.0, 160.0, 0.1, 0.75, 0.89, 0.05}},
       // clutter (on 2026-12-13) head: issue 6 target 2.9; measured 3.34; neck: issue 6 target 2.7; measured 3.15;
-      // waist: issue 6 target 2.8; measured 4.98; hips: issue 6 target 3.7; measured 5.13; feet: issue 6 target 7.0;
-      // measured 9.84; feet_lr: issue 6 target 8.0; measured 16.97; knees: issue 6 target 6.0; measured 14.58;
-      // shoulders: issue 6 target 5.0; measured 5.49; hands: issue 6 target 10.0; measured 14.7; mm_core: issue 6
-      // target 60.0; measured 136.0; mm_feet: issue 6 target 90.0; measured 168.0; swap: issue 6 target 0.03; measured
-      // 0.222; detect: issue 6 target 0.95; measured 0.78; outliers: issue 6 target 0.01; measured 0.518; speed: issue
-      // 6 target 0.05; measured 0.217.
-      {"clutter", {3.9, 3.7, 5.7, 5.9, 11.2, 19.2, 16.5, 6.3, 16.6, 155.0, 191.0, 0.28, 0.74, 0.58, 0.25}},
-      // tour (on 2026-12-13) head: issue 6 target 2.9; measured 5.16; neck: issue 6 target 2.7; measured 4.28; waist:
-      // issue 6 target 2.8; measured 4.57; hips: issue 6 target 3.7; measured 5.84; feet: issue 6 target 7.0;
-      // measured 9.65; feet_lr: issue 6 target 8.0; measured 12.42; knees: issue 6 target 6.0; measured 10.7;
-      // shoulders: issue 6 target 5.0; measured 5.88; hands: issue 6 target 10.0; measured 13.05; mm_core: issue 6
-      // target 60.0; measured 170.0; mm_feet: issue 6 target 90.0; measured 232.0; swap: issue 6 target 0.03; measured
-      // 0.22; detect: issue 6 target 0.95; measured 0.899; outliers: issue 6 target 0.01; measured 0.444; speed: issue
-      // 6 target 0.05; measured 0.205.
-      {"tour", {5.9, 4.9, 5.3, 6.7, 11.0, 14.1, 12.1, 6.7, 14.8, 193.0, 262.0, 0.27, 0.85, 0.51, 0.24}},
+      // waist: issue 6 target 2.8; measured 4.98; hips: issue 6 target 3.7; measured 5.16; feet: issue 6 target 7.0;
+      // measured 9.84; feet_lr: issue 6 target 8.0; measured 10.01; knees: issue 6 target 6.0; measured 10.93;
+      // shoulders: issue 6 target 5.0; measured 5.51; hands: issue 6 target 10.0; measured 12.06; mm_core: issue 6
+      // target 60.0; measured 131.0; mm_feet: issue 6 target 90.0; measured 163.0; swap: issue 6 target 0.03; measured
+      // 0.032; detect: issue 6 target 0.95; measured 0.78; outliers: issue 6 target 0.01; measured 0.396; speed: issue
+      // 6 target 0.05; measured 0.231.
+      {"clutter", {3.9, 3.7, 5.7, 5.9, 11.2, 11.4, 12.4, 6.3, 13.7, 149.0, 185.0, 0.09, 0.74, 0.46, 0.27}},
+      // tour (on 2026-12-13) head: issue 6 target 2.9; measured 4.91; neck: issue 6 target 2.7; measured 3.99; waist:
+      // issue 6 target 2.8; measured 4.59; hips: issue 6 target 3.7; measured 5.86; feet: issue 6 target 7.0;
+      // measured 9.66; feet_lr: issue 6 target 8.0; measured 12.96; knees: issue 6 target 6.0; measured 10.83;
+      // shoulders: issue 6 target 5.0; measured 5.82; hands: issue 6 target 10.0; measured 13.85; mm_core: issue 6
+      // target 60.0; measured 143.0; mm_feet: issue 6 target 90.0; measured 229.0; swap: issue 6 target 0.03; measured
+      // 0.24; detect: issue 6 target 0.95; measured 0.866; outliers: issue 6 target 0.01; measured 0.474; speed: issue
+      // 6 target 0.05; measured 0.194.
+      {"tour", {5.6, 4.6, 5.3, 6.7, 11.0, 14.7, 12.3, 6.7, 15.7, 163.0, 259.0, 0.29, 0.82, 0.54, 0.23}},
       // shadow (on 2026-12-13) head: issue 6 target 2.9; measured 3.08; waist: issue 6 target 2.8; measured 3.95; hips:
-      // issue 6 target 3.7; measured 4.26; feet: issue 6 target 7.0; measured 8.69; feet_lr: issue 6 target 8.0;
-      // measured 12.1; knees: issue 6 target 6.0; measured 12.8; shoulders: issue 6 target 5.0; measured 5.78; hands:
-      // issue 6 target 10.0; measured 14.95; mm_core: issue 6 target 60.0; measured 131.0; mm_feet: issue 6
-      // target 90.0; measured 144.0; swap: issue 6 target 0.03; measured 0.146; detect: issue 6 target 0.95; measured
-      // 0.756; outliers: issue 6 target 0.01; measured 0.463; speed: issue 6 target 0.05; measured 0.21.
-      {"shadow", {3.6, 2.7, 4.6, 4.9, 9.9, 13.7, 14.5, 6.6, 16.9, 149.0, 164.0, 0.2, 0.71, 0.53, 0.25}},
-      // near-wall (on 2026-12-13) head: issue 6 target 2.9; measured 64.86; neck: issue 6 target 2.7; measured 63.16;
-      // waist: issue 6 target 2.8; measured 63.18; hips: issue 6 target 3.7; measured 65.38; feet: issue 6 target 7.0;
-      // measured 103.81; feet_lr: issue 6 target 8.0; measured 116.39; knees: issue 6 target 6.0; measured 89.45;
-      // shoulders: issue 6 target 5.0; measured 67.32; hands: issue 6 target 10.0; measured 121.69; mm_core: issue 6
-      // target 60.0; measured 1151.0; mm_feet: issue 6 target 90.0; measured 1639.0; swap: issue 6 target 0.03;
-      // measured 0.418; detect: issue 6 target 0.95; measured 0.322; outliers: issue 6 target 0.01; measured 1.0;
-      // speed: issue 6 target 0.05; measured 1.418.
-      {"near-wall", {72.8, 70.9, 70.9, 73.4, 116.4, 130.5, 100.3, 75.5, 136.4, 1292.0, 1838.0, 0.47, 0.28, 1.0, 1.57}},
+      // issue 6 target 3.7; measured 4.3; feet: issue 6 target 7.0; measured 8.69; feet_lr: issue 6 target 8.0;
+      // measured 9.18; knees: issue 6 target 6.0; measured 11.79; shoulders: issue 6 target 5.0; measured 5.88; hands:
+      // issue 6 target 10.0; measured 12.55; mm_core: issue 6 target 60.0; measured 123.0; mm_feet: issue 6
+      // target 90.0; measured 151.0; swap: issue 6 target 0.03; measured 0.051; detect: issue 6 target 0.95; measured
+      // 0.756; outliers: issue 6 target 0.01; measured 0.39; speed: issue 6 target 0.05; measured 0.214.
+      {"shadow", {3.6, 2.7, 4.6, 5.0, 9.9, 10.4, 13.4, 6.7, 14.2, 140.0, 172.0, 0.11, 0.71, 0.45, 0.25}},
+      // near-wall (on 2026-12-13) head: issue 6 target 2.9; measured 5.48; neck: issue 6 target 2.7; measured 7.93;
+      // waist: issue 6 target 2.8; measured 26.16; hips: issue 6 target 3.7; measured 17.09; feet: issue 6 target 7.0;
+      // measured 26.81; feet_lr: issue 6 target 8.0; measured 33.09; knees: issue 6 target 6.0; measured 26.51;
+      // shoulders: issue 6 target 5.0; measured 9.75; hands: issue 6 target 10.0; measured 25.57; mm_core: issue 6
+      // target 60.0; measured 421.0; mm_feet: issue 6 target 90.0; measured 428.0; swap: issue 6 target 0.03; measured
+      // 0.538; detect: issue 6 target 0.95; measured 0.637; outliers: issue 6 target 0.01; measured 0.951; speed: issue
+      // 6 target 0.05; measured 0.344.
+      {"near-wall", {6.3, 9.0, 29.4, 19.3, 30.2, 37.2, 29.8, 11.1, 28.8, 474.0, 482.0, 0.59, 0.59, 1.0, 0.39}},
   };
   return bounds;
 }

@@ -124,6 +124,7 @@ json person_json(const core::PersonResult& person) {
   return {
       {"id", person.id},
       {"model_level", person.skeleton.model_level},
+      {"quality", number(person.skeleton.quality)},
       {"direction", core::name_of(person.direction)},
       {"joints", joints},
       {"bones", bones_json(person.skeleton.model_level)},

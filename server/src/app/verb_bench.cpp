@@ -137,7 +137,7 @@ SinglePass run_single(const BenchArgs& args, const pipeline::Config& config) {
   const stereo::StereoCalibration calibration =
       stereo::load_calibration(capture::RecordingPaths{args.recording}.calibration());
   pipeline::FramePipeline pipeline(config, calibration);
-  FloorDesign floor(calibration, pipeline.geometry().image_size, config.stereo);
+  FloorDesign floor(calibration, pipeline.geometry().image_size, pipeline.config().stereo);  // same range
   SinglePass pass;
   try {
     while (args.frames <= 0 || static_cast<std::int64_t>(pass.pipeline_ms.size()) < args.frames) {

@@ -45,6 +45,9 @@ struct KeypointEstimate {
   cv::Point3d measured_m;
   cv::Point2d measured_pixel;
   cv::Point3d velocity_mps;  // the track's velocity; meaningful when track != kUntracked
+  // The tracker's innovation of this frame's measurement: Mahalanobis distance over the gate (0 on the
+  // prediction, 1 on the gate, above 1 beyond it); NaN when no prediction was compared (pose/frame_quality.h).
+  double innovation = kNaN;
 };
 
 struct Skeleton {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
+#include <map>
 #include <sstream>
 
 #include "core/check.h"
@@ -153,6 +154,23 @@ JointAccuracy pooled(const EvaluationReport& report, std::initializer_list<const
 
 std::string merged_text(const std::string& a, const std::string& b) { return a == b ? a : "mixed"; }
 
+// A synthetic recording longer than its walk starts the walk again: the truth jumps back across the room in one
+// frame. No person moves faster than this, so a speed window holding such a step has no true speed to score.
+constexpr double kMaxHumanSpeedMps = 12.0;
+
+bool truth_continuous(const std::map<std::int64_t, const capture::GroundTruthRow*>& truth_by_frame, std::int64_t from,
+                      std::int64_t to) {
+  for (std::int64_t frame = from; frame < to; ++frame) {
+    const auto a = truth_by_frame.find(frame), b = truth_by_frame.find(frame + 1);
+    if (a == truth_by_frame.end() || b == truth_by_frame.end()) continue;
+    const double dt = b->second->time_s - a->second->time_s;
+    const double step_m =
+        cv::norm(truth_of(*b->second, Keypoint::kWaist).position_m - truth_of(*a->second, Keypoint::kWaist).position_m);
+    if (dt > 0 && step_m / dt > kMaxHumanSpeedMps) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 void ErrorStats::add(double value) {
@@ -197,8 +215,32 @@ void EvaluationReport::merge(const EvaluationReport& other) {
   left_right_frames += other.left_right_frames;
   left_right_swaps += other.left_right_swaps;
   frames_with_outlier += other.frames_with_outlier;
+  for (std::size_t i = 0; i < level_frames.size(); ++i) level_frames[i] += other.level_frames[i];
   speed_error_mps.merge(other.speed_error_mps);
   speed_filtered_error_mps.merge(other.speed_filtered_error_mps);
+}
+
+int EvaluationReport::level_in_use() const {
+  int best = 0;
+  std::int64_t best_count = 0;
+  for (int level = 1; level <= core::kMaxModelLevel; ++level) {
+    const std::int64_t count = level_frames[static_cast<std::size_t>(level)];
+    if (count > 0 && count >= best_count) {
+      best = level;
+      best_count = count;
+    }
+  }
+  return best;
+}
+
+double EvaluationReport::lowest_level_detection_rate() const {
+  double lowest = 1.0;
+  for (const Keypoint k : core::keypoints_of_level(level_in_use())) {
+    if (!core::is_joint(k)) continue;
+    const auto found = joints.find(std::string(core::name_of(k)));
+    if (found != joints.end() && found->second.visible > 0) lowest = std::min(lowest, found->second.detection_rate());
+  }
+  return lowest;
 }
 
 double ErrorStats::stddev() const {
@@ -223,6 +265,8 @@ EvaluationReport score(const std::vector<core::FrameResult>& results, const std:
     ++report.frames;
     const core::PersonResult* person = result.people.empty() ? nullptr : &result.people.front();
     if (person != nullptr) ++report.frames_with_person;
+    const int level = person != nullptr ? std::clamp(person->skeleton.model_level, 0, core::kMaxModelLevel) : 0;
+    ++report.level_frames[static_cast<std::size_t>(level)];
     const core::Skeleton* skeleton = person != nullptr ? &person->skeleton : nullptr;
     const FrameContext frame{image_size, person_height_px(row)};
     bool outlier = false;
@@ -236,7 +280,8 @@ EvaluationReport score(const std::vector<core::FrameResult>& results, const std:
     if (skeleton != nullptr) score_swap(report, *skeleton, row, image_size);
     // Ground-truth speed of the waist over the same window as eq. 3.11-3.14.
     const auto earlier = truth_by_frame.find(result.index - speed_window_frames);
-    if (person != nullptr && earlier != truth_by_frame.end()) {
+    if (person != nullptr && earlier != truth_by_frame.end() &&
+        truth_continuous(truth_by_frame, result.index - speed_window_frames, result.index)) {
       const capture::GroundTruthRow& then = *earlier->second;
       const double dt = row.time_s - then.time_s;
       if (dt > 0) {
@@ -303,12 +348,12 @@ std::string summary_table(const std::vector<EvaluationReport>& reports) {
     double mm_core = 0;
     for (const char* name : {"head", "neck", "waist", "hip_any"})
       mm_core = std::max(mm_core, joint(name).position_error.mean());
-    double min_detected = 1.0, max_outliers = 0.0;
+    double max_outliers = 0.0;
     for (int i = 0; i < core::kJointCount; ++i) {
       const JointAccuracy& a = r.joints.at(std::string(core::kKeypointNames[static_cast<std::size_t>(i)]));
-      if (a.visible > 0) min_detected = std::min(min_detected, a.detection_rate());
       max_outliers = std::max(max_outliers, a.over_20px_rate());
     }
+    const double min_detected = r.lowest_level_detection_rate();
     std::snprintf(line, sizeof line,
                   "%-16s %3lld %5lld %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f %5.0f %5.0f %6.1f %6.1f "
                   "%6.1f %6.1f\n",
@@ -321,7 +366,8 @@ std::string summary_table(const std::vector<EvaluationReport>& reports) {
     out << line;
   }
   out << "(mean pixel errors; * left/right ignored; foot, knee, should(er), hand: both sides as labelled; mm: largest "
-         "mean 3D error of head, neck, waist, hips*; mmft: feet*; det%: lowest detection rate of the 13 joints; "
+         "mean 3D error of head, neck, waist, hips*; mmft: feet*; det%: lowest detection rate of the joints of the "
+         "model level of most frames; "
          ">20%: largest fraction of a joint's frames more than 20 px off; fr>20%: frames with any joint so)\n";
   return out.str();
 }
@@ -341,6 +387,9 @@ nlohmann::json EvaluationReport::to_json() const {
           {"left_right_frames", left_right_frames},
           {"left_right_swaps", left_right_swaps},
           {"frames_with_joint_over_20px", frames_with_outlier},
+          {"model_level_frames", level_frames},
+          {"model_level", level_in_use()},
+          {"lowest_level_detection_rate", lowest_level_detection_rate()},
           {"fraction_frames_with_joint_over_20px", outlier_frame_rate()},
           {"speed",
            {{"mean_abs_error_mps", speed_error_mps.mean()},
@@ -397,6 +446,14 @@ std::string EvaluationReport::to_table() const {
                 static_cast<long long>(frames), static_cast<long long>(frames_with_person),
                 100.0 * left_right_swap_rate(), static_cast<long long>(left_right_frames), 100.0 * outlier_frame_rate(),
                 speed_error_mps.mean(), speed_filtered_error_mps.mean());
+  out << line;
+  out << "model level (frames):";
+  for (int level = 1; level <= core::kMaxModelLevel; ++level) {
+    if (level_frames[static_cast<std::size_t>(level)] > 0)
+      out << " " << level << " (" << level_frames[static_cast<std::size_t>(level)] << ")";
+  }
+  std::snprintf(line, sizeof line, "; lowest detection rate of the level-%d joints %.1f %%\n", level_in_use(),
+                100.0 * lowest_level_detection_rate());
   out << line;
   return out.str();
 }

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -75,6 +76,8 @@ struct EvaluationReport {
   std::int64_t left_right_swaps = 0;
   // Frames where at least one emitted joint (of the 13 named ones, as labelled) lay more than kOutlierPx off.
   std::int64_t frames_with_outlier = 0;
+  // Frames of person 0 by the model level it was emitted at (index 0: no person).
+  std::array<std::int64_t, core::kMaxModelLevel + 1> level_frames{};
   ErrorStats speed_error_mps;           // |speed - ground-truth speed|
   ErrorStats speed_filtered_error_mps;  // |filtered (tracked) speed - ground-truth speed|
 
@@ -84,13 +87,19 @@ struct EvaluationReport {
   double outlier_frame_rate() const {
     return frames_with_person > 0 ? static_cast<double>(frames_with_outlier) / frames_with_person : 0.0;
   }
+  // The model level of most frames with a person (the higher on a tie); 0 without any.
+  int level_in_use() const;
+  // Lowest detection rate where visible of the joints of level_in_use() (core::keypoints_of_level); 1 when
+  // none of them was visible.
+  double lowest_level_detection_rate() const;
   // Pools another report's frames into this one (scenario and source kept when they agree, else "mixed").
   void merge(const EvaluationReport& other);
   nlohmann::json to_json() const;
   std::string to_table() const;
 };
 
-// One row per report: mean pixel errors of every joint group, swap rate, lowest detection rate, outliers.
+// One row per report: mean pixel errors of every joint group, swap rate, lowest detection rate of the joints of
+// the level in use, outliers.
 std::string summary_table(const std::vector<EvaluationReport>& reports);
 
 // The reports pooled by scenario, in the order the scenarios first appear.

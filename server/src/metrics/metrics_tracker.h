@@ -20,6 +20,9 @@ namespace smc::metrics {
 struct MetricsOptions {
   int speed_window_frames = 5;  // report 3.5: frame i against frame i-5
   double max_gap_s = 0.5;       // a longer gap in the centre-of-mass track restarts speed and acceleration
+  // A faster step of the filtered centre of mass is the tracker restarting at a new position (a re-entry, a
+  // lost track), not motion: the filtered speed and acceleration start again. Well above a sprint.
+  double max_filtered_step_speed_mps = 10.0;
 
   std::vector<std::string> validate() const;
 };

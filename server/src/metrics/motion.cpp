@@ -9,8 +9,10 @@ double cyclic_area_px(const cv::Mat& mask, const cv::Rect& lower_rect) {
   return roi.empty() ? 0.0 : static_cast<double>(cv::countNonZero(mask(roi)));
 }
 
-SpeedEstimator::SpeedEstimator(int window_frames, double max_gap_s)
-    : window_frames_(static_cast<std::size_t>(window_frames)), max_gap_s_(max_gap_s) {}
+SpeedEstimator::SpeedEstimator(int window_frames, double max_gap_s, double max_step_speed_mps)
+    : window_frames_(static_cast<std::size_t>(window_frames)),
+      max_gap_s_(max_gap_s),
+      max_step_speed_mps_(max_step_speed_mps) {}
 
 void SpeedEstimator::reset() {
   positions_.clear();
@@ -19,8 +21,9 @@ void SpeedEstimator::reset() {
 
 Kinematics SpeedEstimator::update(const cv::Point3d& com_m, double time_s) {
   if (!positions_.empty()) {
-    const double since_s = time_s - positions_.back().first;
-    if (since_s <= 0 || since_s > max_gap_s_) reset();
+    const auto& [last_s, last_m] = positions_.back();
+    const double since_s = time_s - last_s;
+    if (since_s <= 0 || since_s > max_gap_s_ || cv::norm(com_m - last_m) > max_step_speed_mps_ * since_s) reset();
   }
   positions_.emplace_back(time_s, com_m);
   if (positions_.size() > window_frames_ + 1) positions_.pop_front();

@@ -3,13 +3,16 @@
 // frame i and frame i - N (eq. 3.11-3.13, N = 5 in the report) divided by the time between them (the report
 // divides by 5 frames; timestamps give m/s whatever the frame rate); acceleration is (s_i - s_{i-N}) over
 // the time between them (eq. 3.15, m/s^2). Both are NaN until enough history; a gap in the track (no centre
-// of mass for longer than max_gap_s, or time going back) starts the history again.
+// of mass for longer than max_gap_s, or time going back) starts the history again, and so does a step
+// faster than max_step_speed_mps (a track restarted elsewhere, e.g. a person re-entering the view, is not
+// motion: a speed window across it would report metres per frame).
 // Thread-safety: not thread-safe (keeps the history).
 #pragma once
 
 #include <opencv2/core.hpp>
 
 #include <deque>
+#include <limits>
 #include <utility>
 
 #include "core/result.h"
@@ -26,13 +29,15 @@ struct Kinematics {
 
 class SpeedEstimator {
  public:
-  SpeedEstimator(int window_frames, double max_gap_s);
+  SpeedEstimator(int window_frames, double max_gap_s,
+                 double max_step_speed_mps = std::numeric_limits<double>::infinity());
   Kinematics update(const cv::Point3d& com_m, double time_s);
   void reset();
 
  private:
   std::size_t window_frames_;
   double max_gap_s_;
+  double max_step_speed_mps_;
   std::deque<std::pair<double, cv::Point3d>> positions_;  // (time_s, com_m), the last window + 1 frames
   std::deque<std::pair<double, double>> speeds_;          // (time_s, speed_mps), the last window + 1 speeds
 };

@@ -14,6 +14,7 @@ using nlohmann::json;
 template <typename Visitor>
 void visit_fields(stereo::StereoOptions& o, Visitor&& field) {
   field("num_disparities", o.num_disparities);
+  field("nearest_depth_m", o.nearest_depth_m);
   field("min_disparity", o.min_disparity);
   field("block_size", o.block_size);
   field("prefilter_cap", o.prefilter_cap);
@@ -26,6 +27,7 @@ void visit_fields(stereo::StereoOptions& o, Visitor&& field) {
   field("region_of_interest", o.region_of_interest);
   field("roi_margin_px", o.roi_margin_px);
   field("roi_search_window", o.roi_search_window);
+  field("band_split", o.band_split);
   field("process_width", o.process_width);
   field("process_height", o.process_height);
 }
@@ -43,6 +45,7 @@ void visit_fields(segment::SegmentOptions& o, Visitor&& field) {
   field("close_kernel_px", o.close_kernel_px);
   field("min_person_fraction", o.min_person_fraction);
   field("memory_frames", o.memory_frames);
+  field("background_peak_fraction", o.background_peak_fraction);
 }
 
 template <typename Visitor>
@@ -58,6 +61,21 @@ void visit_fields(pose::PoseOptions& o, Visitor&& field) {
   field("hip_inward_ratio_lateral", o.hip_inward_ratio_lateral);
   field("waist_offset_ratio", o.waist_offset_ratio);
   field("joint_depth_offset_m", o.joint_depth_offset_m);
+  field("trunk_depth_from_torso", o.trunk_depth_from_torso);
+  field("torso_inner_fraction", o.torso_inner_fraction);
+  field("trunk_half_depth_m", o.trunk_half_depth_m);
+  field("trunk_half_width_m", o.trunk_half_width_m);
+  field("hip_half_width_ratio", o.hip_half_width_ratio);
+  field("shoulder_half_width_ratio", o.shoulder_half_width_ratio);
+  field("foot_band_ratio", o.foot_band_ratio);
+  field("max_trunk_tilt_deg", o.max_trunk_tilt_deg);
+  field("foot_forward_ratio", o.foot_forward_ratio);
+  field("min_joint_confidence", o.min_joint_confidence);
+  field("min_frame_quality", o.min_frame_quality);
+  field("limb_history_frames", o.limb_history_frames);
+  field("limb_tolerance_ratio", o.limb_tolerance_ratio);
+  field("full_disparity_density", o.full_disparity_density);
+  field("full_fill_ratio", o.full_fill_ratio);
 }
 
 template <typename Visitor>
@@ -84,6 +102,7 @@ template <typename Visitor>
 void visit_fields(metrics::MetricsOptions& o, Visitor&& field) {
   field("speed_window_frames", o.speed_window_frames);
   field("max_gap_s", o.max_gap_s);
+  field("max_filtered_step_speed_mps", o.max_filtered_step_speed_mps);
 }
 
 template <typename Visitor>

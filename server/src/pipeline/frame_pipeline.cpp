@@ -39,6 +39,15 @@ cv::Size processing_size(const Config& config, cv::Size camera) {
   return wanted;
 }
 
+// The configuration as run on this calibration: the disparity range covering stereo.nearest_depth_m.
+Config resolved(const Config& config, const stereo::StereoCalibration& calibration) {
+  const stereo::RectifiedGeometry geometry = stereo::scaled_geometry(stereo::compute_rectified_geometry(calibration),
+                                                                     processing_size(config, calibration.image_size));
+  Config result = config;
+  result.stereo = stereo::with_depth_range(config.stereo, geometry.focal_px * geometry.baseline_m);
+  return result;
+}
+
 void add_stats(core::DepthLookupStats& total, const core::DepthLookupStats& part) {
   total.lookups += part.lookups;
   total.direct += part.direct;
@@ -50,7 +59,7 @@ void add_stats(core::DepthLookupStats& total, const core::DepthLookupStats& part
 }  // namespace
 
 FramePipeline::FramePipeline(const Config& config, const stereo::StereoCalibration& calibration)
-    : config_(validated(config)),
+    : config_(resolved(validated(config), calibration)),
       camera_size_(calibration.image_size),
       rectifier_(calibration, processing_size(config_, calibration.image_size)),
       matcher_(config_.stereo),
@@ -67,6 +76,7 @@ void FramePipeline::reset() {
   direction_.reset();
   sides_.reset();
   tracker_.reset();
+  quality_.reset();
   metrics_.reset();
 }
 
@@ -180,6 +190,7 @@ core::PersonResult FramePipeline::process_person(const segment::Silhouette& silh
   // Left/right assignment uses the direction known so far; this frame's centre of mass then updates it.
   person.skeleton = pose_.estimate(silhouette, depth, direction_.current(), &sides_);
   tracker_.update(person.skeleton, time_s);
+  quality_.apply(person.skeleton, silhouette, artifacts_.disparity16, time_s);
   const core::KeypointEstimate& waist = person.skeleton[core::Keypoint::kWaist];
   person.direction = waist.found && waist.depth != core::DepthSource::kNone
                          ? direction_.update(waist.position_m, time_s)

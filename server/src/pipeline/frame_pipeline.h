@@ -14,6 +14,7 @@
 #include "pipeline/config.h"
 #include "pipeline/stereo_regions.h"
 #include "pose/direction_classifier.h"
+#include "pose/frame_quality.h"
 #include "pose/joint_tracker.h"
 #include "pose/pose_estimator.h"
 #include "segment/segmenter.h"
@@ -59,6 +60,7 @@ class FramePipeline {
   // The geometry of the processing size (artifacts are at this size; results are in camera_size() pixels).
   const stereo::RectifiedGeometry& geometry() const { return rectifier_.geometry(); }
   cv::Size camera_size() const { return camera_size_; }
+  // The configuration as run: stereo.num_disparities raised to cover stereo.nearest_depth_m at this size.
   const Config& config() const { return config_; }
 
  private:
@@ -78,6 +80,7 @@ class FramePipeline {
   pose::DirectionClassifier direction_;
   pose::SideKeepers sides_;     // left/right held over time
   pose::JointTracker tracker_;  // per-joint Kalman filters (report 2.2.1)
+  pose::FrameQuality quality_{config_.pose, config_.stereo, rectifier_.geometry()};  // noise-aware level (ch. 6)
   metrics::MetricsTracker metrics_;
   StereoRegionPlanner regions_;
   bool full_disparity_requested_ = false;

@@ -129,6 +129,7 @@ void JointTracker::update_joint(Track& track, core::KeypointEstimate& joint, dou
   if (measured) {
     const double d2 = innovation_d2(track, joint.position_m);
     const double gate2 = options_.gate_sigmas * options_.gate_sigmas;
+    joint.innovation = std::sqrt(d2 / gate2);
     if (d2 <= gate2 || !gated) {
       track.filter.correct(as_measurement(joint.position_m));
       track.rejections = 0;

@@ -8,7 +8,8 @@
 // measurement, since then the track, not the measurement, is wrong); a joint not measured (occluded, e.g. a
 // foot behind the other leg) is predicted for up to max_coast_frames (kPredicted), its pixel the projection
 // of the prediction. The measurement is kept in measured_m / measured_pixel. Confidence is scaled down with
-// the innovation and with the frames coasted. Measurement noise is anisotropic: stereo depth (z) is far
+// the innovation and with the frames coasted; the innovation itself (over the gate) is kept in the joint for
+// the frame's quality (pose/frame_quality.h). Measurement noise is anisotropic: stereo depth (z) is far
 // noisier than the image-plane coordinates.
 // Thread-safety: not thread-safe (keeps the tracks).
 #pragma once

@@ -15,14 +15,13 @@ constexpr double kMinDisparityDifferencePx = 1.0 / stereo::kDisparityScale;
 constexpr double kDepthScalePx = 0.4;           // a disparity difference of this much is clear evidence
 constexpr double kSeparationScaleRatio = 0.08;  // an image separation of this much (body heights) is clear
 constexpr double kStationaryWeight = 0.3;       // facing the camera is only assumed when standing
-// Candidates closer than this in x (body heights) are crossing (the heel of one foot, the toe of the other);
-// they have crossed once farther apart than kCrossedRatio.
-constexpr double kCrossingRatio = 0.15, kCrossedRatio = 0.2;
-constexpr double kLateralScaleM = 0.1;  // separation along the left axis that is clear evidence
+// The continuity of a pair is certain when matching it the other way round costs this much more (body heights).
+constexpr double kContinuityScaleRatio = 0.1;
+constexpr double kFacingVoteWeight = 2.0;  // the image order facing or backing the camera outweighs depth order
+constexpr double kLateralScaleM = 0.1;     // separation along the left axis that is clear evidence
 constexpr std::size_t kHeadingFrames = 15;
-constexpr double kMinHeadingTravelM = 0.15;
-constexpr double kCarryOver = 0.5;    // weight of the last stretch's evidence as the next one's prior
-constexpr double kMaxEvidence = 3.0;  // the prior is capped, so that a wrong stretch is soon outvoted
+constexpr double kMinHeadingTravelM = 0.2;  // standing sways and depth noise move it less
+constexpr double kMaxEvidence = 1.2;        // capped, so that a wrong identity is outvoted within a few frames
 
 }  // namespace
 
@@ -91,29 +90,40 @@ std::optional<cv::Point2d> HeadingTracker::heading() const {
 
 void SideKeeper::reset() {
   evidence_ = 0.0;
-  crossing_ = false;
+  last_.reset();
+}
+
+int SideKeeper::continued_left(const std::array<cv::Point2d, 2>& candidates, double height_px,
+                               double& certainty) const {
+  const double straight = cv::norm(candidates[0] - last_->left) + cv::norm(candidates[1] - last_->right);
+  const double swapped = cv::norm(candidates[1] - last_->left) + cv::norm(candidates[0] - last_->right);
+  // Feet close together (crossing) match either way: the identity then rests on the votes that follow.
+  certainty = std::tanh(std::abs(straight - swapped) / std::max(1.0, kContinuityScaleRatio * height_px));
+  return straight <= swapped ? 0 : 1;
 }
 
 int SideKeeper::assign(const std::array<cv::Point2d, 2>& candidates, const SideVote& vote, bool lateral,
                        double height_px) {
-  const double toward_zero = vote.left == 0 ? vote.strength : -vote.strength;
-  if (!lateral) {
-    // The image order decides; the sum restarts so that a turn into a side view starts from this frame.
-    evidence_ = toward_zero;
-    crossing_ = false;
-    return vote.left;
+  // Facing or backing the camera the image order is strong evidence; from the side the depth order is weaker.
+  const double weight = lateral ? 1.0 : kFacingVoteWeight;
+  int left = vote.left;
+  if (!last_) {
+    evidence_ = weight * vote.strength;
+  } else {
+    double certainty = 0.0;
+    left = continued_left(candidates, height_px, certainty);
+    evidence_ *= certainty;
+    evidence_ += (vote.left == left ? 1.0 : -1.0) * weight * vote.strength;
+    if (evidence_ < 0.0) {
+      // The votes keep disagreeing with the identity carried over: it is the identity that is wrong.
+      left = 1 - left;
+      evidence_ = -evidence_;
+    }
+    evidence_ = std::min(evidence_, kMaxEvidence);
   }
-  const double separation_px = std::abs(candidates[1].x - candidates[0].x);
-  if (!crossing_ && separation_px < kCrossingRatio * height_px) crossing_ = true;
-  if (crossing_ && separation_px > kCrossedRatio * height_px) {
-    crossing_ = false;
-    evidence_ = -kCarryOver * std::clamp(evidence_, -kMaxEvidence, kMaxEvidence);
-  }
-  // While crossing, the order changes somewhere in the stretch: this frame's own evidence, nothing summed.
-  if (crossing_) return vote.strength > 0 || evidence_ == 0.0 ? vote.left : (evidence_ > 0 ? 0 : 1);
-  evidence_ += toward_zero;
-  if (evidence_ == 0.0) return vote.left;
-  return evidence_ > 0 ? 0 : 1;
+  const auto l = static_cast<std::size_t>(left);
+  last_ = Labelled{candidates[l], candidates[1 - l]};
+  return left;
 }
 
 }  // namespace smc::pose

@@ -7,13 +7,12 @@
 // - right_to_left: the farther one is the right one ("the furthest foot away would be considered the right").
 // When the depths cannot tell the two apart, the lateral cases fall back to the facing-the-camera rule.
 // SideKeeper makes the assignment hold over time: one frame's rule is evidence with a strength (how far apart
-// the depths or the image positions are), not the answer. Seen from the side the feet change their image
-// order only where they cross, so between two crossings "the candidate at smaller x is the left" is one fact:
-// the keeper sums the frames' evidence for it over the stretch and answers with the sum's sign; at a crossing
-// (the candidates closer than kCrossingRatio body heights) the order flips, and so does the sum, carried over
-// at a reduced weight as the next stretch's prior. So a foot keeps its side through a stride, and one frame of
-// depth that blends into the floor does not swap it. Facing or backing the camera the image order is the
-// evidence itself, and the keeper follows it.
+// the depths or the image positions are), not the answer. The identity of each foot is carried from frame to
+// frame by nearest-neighbour matching of the pair (the planted foot does not move, the swinging one moves a
+// little per frame), so a foot keeps its side where the feet cross and change their image order; the frames'
+// votes are summed (capped at kMaxEvidence) for that carried identity and, once they outweigh it, it is
+// swapped. Where the feet are close together the matching is uncertain and the sum is damped, so the votes
+// right after a crossing decide. Facing or backing the camera the image order weighs more than depth order.
 // Thread-safety: the functions are stateless; SideKeeper is not thread-safe.
 #pragma once
 
@@ -72,12 +71,19 @@ class SideKeeper {
   // candidates: index 0 at smaller image x. Returns the index of the person's left candidate.
   int assign(const std::array<cv::Point2d, 2>& candidates, const SideVote& vote, bool lateral, double height_px);
   void reset();
-  // Evidence that candidate 0 is the left one in the current stretch (negative: candidate 1); for tests.
+  // Evidence (>= 0) that the identity carried over from the last frame is right; for tests.
   double evidence() const { return evidence_; }
 
  private:
+  struct Labelled {
+    cv::Point2d left, right;
+  };
+  // The candidate that continues the last frame's left (nearest-neighbour matching of the pair), and how
+  // certain the matching is, in [0, 1].
+  int continued_left(const std::array<cv::Point2d, 2>& candidates, double height_px, double& certainty) const;
+
   double evidence_ = 0.0;
-  bool crossing_ = false;
+  std::optional<Labelled> last_;
 };
 
 }  // namespace smc::pose

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "core/check.h"
+#include "pose/joint_depth.h"
 #include "pose/joint_finders.h"
 #include "pose/left_right.h"
 #include "pose/limb_finders.h"
@@ -188,7 +189,7 @@ Pair left_right(const Pair& candidates, const stereo::DepthLookup& depth, core::
     d[i] = depth.roi_average(at[i], radius_px);
   }
   SideVote vote;
-  if (heading && direction != core::Direction::kStationary && d[0] && d[1]) {
+  if (heading && d[0] && d[1]) {  // the heading holds before the direction class leaves stationary
     const stereo::RectifiedGeometry& g = depth.geometry();
     vote = heading_vote({g.reproject(at[0], *d[0]), g.reproject(at[1], *d[1])}, *heading);
     lateral = std::abs(heading->x) > std::abs(heading->y);
@@ -208,11 +209,18 @@ cv::Point3d pushed_back(const cv::Point3d& p, double offset_m) {
 }
 
 void emit(core::Skeleton& skeleton, Keypoint k, const cv::Point2d& pixel, const segment::Silhouette& person,
-          stereo::DepthLookup& depth, double joint_depth_offset_m) {
+          stereo::DepthLookup& depth, double joint_depth_offset_m, const JointDepth* body_parts) {
   core::KeypointEstimate& e = skeleton[k];
   e.found = true;
   e.pixel = pixel;
   core::DepthSource source = core::DepthSource::kNone;
+  if (const std::optional<cv::Point3d> part = body_parts != nullptr ? body_parts->point_of(k, pixel) : std::nullopt) {
+    // The interior of the joint's body part (pose/joint_depth.h), already at the joint's depth.
+    e.position_m = *part;
+    e.depth = core::DepthSource::kRoiAverage;
+    e.confidence = kConfidenceDirect;
+    return;
+  }
   if (k == Keypoint::kWaist && person.disparity_px > 0) {
     // The centre of mass of the region, at the region's depth: not a pixel's, which may be a swinging hand.
     e.position_m = depth.geometry().reproject(pixel, person.disparity_px);
@@ -350,8 +358,16 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   }
 
   skeleton.model_level = level;
+  const auto point = [&at](Keypoint k) { return at[static_cast<std::size_t>(core::index_of(k))]; };
+  std::optional<JointDepth> body_parts;
+  if (options_.trunk_depth_from_torso) {
+    body_parts.emplace(
+        options_, depth,
+        TrunkInputs{level >= 3 ? std::optional<cv::Point2d>(point(Keypoint::kNeck)) : std::nullopt,
+                    point(Keypoint::kWaist), body.com, body.height_px, person.disparity_px, direction, heading});
+  }
   for (const Keypoint k : core::keypoints_of_level(level)) {
-    emit(skeleton, k, at[static_cast<std::size_t>(core::index_of(k))], person, depth, options_.joint_depth_offset_m);
+    emit(skeleton, k, point(k), person, depth, options_.joint_depth_offset_m, body_parts ? &*body_parts : nullptr);
   }
   return skeleton;
 }

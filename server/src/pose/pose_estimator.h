@@ -44,6 +44,31 @@ struct PoseOptions {
   double hip_inward_ratio = 0.5;           // hips moved inward from the silhouette edge, fraction of half width
   double hip_inward_ratio_lateral = 0.85;  // the same when walking parallel to the camera (side view)
   double joint_depth_offset_m = 0.08;      // joints lie behind the surface the camera sees: pushed back along the ray
+  // Depth of the trunk's joints (head, neck, waist, hips, shoulders; pose/joint_depth.h): the interquartile mean
+  // disparity of the torso's interior, moved back to the body's centre line by the trunk's half depth (seen from
+  // the front) or half width (from the side), blended by the heading; hips and shoulders then their half width
+  // (fractions of the person's height) toward or away from the camera.
+  bool trunk_depth_from_torso = true;  // false: each joint its own disparity (report 3.3)
+  double torso_inner_fraction = 0.5;   // middle fraction of each torso row used (edges are fattened by SAD)
+  double trunk_half_depth_m = 0.10;    // the centre line behind the surface seen from the front
+  double trunk_half_width_m = 0.15;    // the same seen from the side
+  double hip_half_width_ratio = 0.05;  // hip joint from the midline, fraction of the height (0: no side offset)
+  double shoulder_half_width_ratio = 0.105;
+  double foot_band_ratio = 0.12;  // feet and knees: depth of their leg's band this long, fraction of body height
+  // The trunk's depth changes along it (camera pitch, the walker's lean): the slope from the torso's upper and
+  // lower halves, limited to this tilt from the image plane (0: one depth for the whole trunk). Applied in
+  // proportion to how frontal the view is: from the side the swinging arms cover the torso and the slope is noise.
+  double max_trunk_tilt_deg = 20.0;
+  // A foot point (ankle-toe midpoint) lies ahead of its shin by this fraction of the height: its depth moves by
+  // the heading's depth part (a person without a heading is taken to face the camera).
+  double foot_forward_ratio = 0.076;
+  // Noise-aware model (report chapter 6, pose/frame_quality.h).
+  double min_joint_confidence = 0.05;   // a joint (not the waist) less confident is not emitted; 0: every joint is
+  double min_frame_quality = 0.0;       // auto: a frame of lower quality keeps only level 3; 0: never lowered
+  int limb_history_frames = 30;         // frames of each joint's running limb length (median)
+  double limb_tolerance_ratio = 0.5;    // relative deviation from the running length at which consistency is 0
+  double full_disparity_density = 0.3;  // fraction of the mask with a disparity that scores 1
+  double full_fill_ratio = 0.3;         // mask area over its box area that scores 1 (compactness)
 
   std::vector<std::string> validate() const;
 };

@@ -17,6 +17,20 @@ std::vector<std::string> PoseOptions::validate() const {
   v.in_range("hip_inward_ratio_lateral", hip_inward_ratio_lateral, 0.0, 1.0);
   v.in_range("waist_offset_ratio", waist_offset_ratio, 0.0, 0.2);
   v.in_range("joint_depth_offset_m", joint_depth_offset_m, 0.0, 0.3);
+  v.in_range("torso_inner_fraction", torso_inner_fraction, 0.05, 1.0);
+  v.in_range("trunk_half_depth_m", trunk_half_depth_m, 0.0, 0.5);
+  v.in_range("trunk_half_width_m", trunk_half_width_m, 0.0, 0.5);
+  v.in_range("hip_half_width_ratio", hip_half_width_ratio, 0.0, 0.2);
+  v.in_range("shoulder_half_width_ratio", shoulder_half_width_ratio, 0.0, 0.3);
+  v.in_range("foot_band_ratio", foot_band_ratio, 0.0, 0.5);
+  v.in_range("max_trunk_tilt_deg", max_trunk_tilt_deg, 0.0, 60.0);
+  v.in_range("foot_forward_ratio", foot_forward_ratio, 0.0, 0.2);
+  v.in_range("min_joint_confidence", min_joint_confidence, 0.0, 1.0);
+  v.in_range("min_frame_quality", min_frame_quality, 0.0, 1.0);
+  v.in_range("limb_history_frames", limb_history_frames, 3, 1000);
+  v.in_range("limb_tolerance_ratio", limb_tolerance_ratio, 0.01, 10.0);
+  v.in_range("full_disparity_density", full_disparity_density, 0.01, 1.0);
+  v.in_range("full_fill_ratio", full_fill_ratio, 0.01, 1.0);
   return v.take();
 }
 

@@ -11,6 +11,11 @@ namespace smc::segment {
 namespace {
 
 constexpr double kMinNearDepthM = 0.1;
+constexpr int kPeakWidth16 = 8;      // a background surface's disparities lie within 0.5 px (SAD noise)
+constexpr int kMinPeakPx = 100;      // fewer pixels are no surface
+constexpr double kPeakSigmas = 2.5;  // the cut lies this many of the peak's deviations in front of it
+constexpr int kMinPeakMargin16 = 3;  // and at least 3/16 px
+constexpr int kPeakReach16 = 4 * kPeakWidth16;
 
 // Makes buffer an image-size zero mask again, clearing only what the previous call may have written.
 void clear(cv::Mat& buffer, const cv::Size& size, const cv::Rect& written) {
@@ -32,6 +37,59 @@ DisparityBand band_around(double disparity_px, double depth_band_m, const stereo
   band.low16 = std::max(1, static_cast<int>(std::ceil(far_px * stereo::kDisparityScale)));
   band.high16 = static_cast<int>(std::min(32767.0, std::floor(near_px * stereo::kDisparityScale)));
   return band;
+}
+
+DisparityBand cut_before_background(const DisparityBand& band, double person_px, const cv::Mat& disparity16,
+                                    const cv::Rect& window, const cv::Rect& person_box, const FloorPlane* floor,
+                                    const stereo::RectifiedGeometry& geometry, double min_peak_fraction,
+                                    std::vector<int>& histogram) {
+  const cv::Rect area = window & cv::Rect(0, 0, disparity16.cols, disparity16.rows);
+  if (band.empty() || area.empty() || !(person_px > 0)) return band;
+  const double person16 = person_px * stereo::kDisparityScale;
+  const double gap_px = geometry.disparity_at_depth(geometry.depth_at_disparity(person_px) + kMinBackgroundGapM);
+  const int top16 = std::min(band.high16 + 1, static_cast<int>(std::floor(gap_px * stereo::kDisparityScale)));
+  // The histogram reaches below the band, so that a surface just beyond it is measured whole.
+  const int low16 = std::max(1, band.low16 - kPeakReach16);
+  if (top16 <= band.low16) return band;
+  histogram.assign(static_cast<std::size_t>(top16 - low16), 0);
+  const double band_low_px = static_cast<double>(band.low16) / stereo::kDisparityScale;
+  int total = 0;
+  for (int v = area.y; v < area.y + area.height; ++v) {
+    const short* d_row = disparity16.ptr<short>(v);
+    const bool row_in_box = v >= person_box.y && v < person_box.y + person_box.height;
+    for (int u = area.x; u < area.x + area.width; ++u) {
+      if (d_row[u] <= 0 || (row_in_box && u >= person_box.x && u < person_box.x + person_box.width)) continue;
+      if (floor != nullptr && floor->valid() && floor->disparity_at(u, v) >= band_low_px) continue;
+      ++total;
+      if (d_row[u] >= low16 && d_row[u] < top16) ++histogram[static_cast<std::size_t>(d_row[u] - low16)];
+    }
+  }
+  // The densest kPeakWidth16 run of bins.
+  const int bins = static_cast<int>(histogram.size());
+  int best_sum = 0, best_start = 0, sum = 0;
+  for (int i = 0; i < bins; ++i) {
+    sum += histogram[static_cast<std::size_t>(i)];
+    if (i >= kPeakWidth16) sum -= histogram[static_cast<std::size_t>(i - kPeakWidth16)];
+    if (sum > best_sum) {
+      best_sum = sum;
+      best_start = std::max(0, i - kPeakWidth16 + 1);
+    }
+  }
+  if (best_sum < kMinPeakPx || best_sum < min_peak_fraction * total) return band;
+  double mean = 0, square = 0;
+  for (int i = best_start; i < std::min(bins, best_start + kPeakWidth16); ++i) {
+    const double n = histogram[static_cast<std::size_t>(i)];
+    mean += n * i;
+    square += n * i * i;
+  }
+  mean /= best_sum;
+  const double sigma = std::sqrt(std::max(0.0, square / best_sum - mean * mean));
+  const double peak16 = low16 + mean;
+  const double margin16 = std::max<double>(kMinPeakMargin16, kPeakSigmas * sigma);
+  const double halfway16 = 0.5 * (peak16 + person16);
+  DisparityBand cut = band;
+  cut.low16 = std::max(band.low16, static_cast<int>(std::ceil(std::min(peak16 + margin16, halfway16))));
+  return cut;
 }
 
 DisparityFilter::DisparityFilter(int close_kernel_px)

@@ -9,6 +9,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <vector>
+
 #include "segment/binary_morphology.h"
 #include "segment/floor_plane.h"
 #include "stereo/rectification.h"
@@ -27,6 +29,18 @@ struct DisparityBand {
 DisparityBand band_around(double disparity_px, double depth_band_m, const stereo::RectifiedGeometry& geometry);
 
 inline constexpr double kFloorNoiseSigmas = 1.5;
+
+// Report 5.1: the disparity filter fails when the person comes close to the background, which then lies in the
+// band and joins the silhouette. Such a surface shows as a peak of the disparities in the window outside the
+// person's box, at least kMinBackgroundGapM behind the person (person_px: the person's nearest surface); the
+// band's far end is then moved in front of it: past the peak's spread, and at least halfway to the person.
+// The floor is left out where it may reach the band (it spreads over many disparities but is removed anyway).
+// Returns the band unchanged when no such peak holds min_peak_fraction of the window's valid disparities.
+inline constexpr double kMinBackgroundGapM = 0.2;  // nearer surfaces cannot be told from the person's own depths
+DisparityBand cut_before_background(const DisparityBand& band, double person_px, const cv::Mat& disparity16,
+                                    const cv::Rect& window, const cv::Rect& person_box, const FloorPlane* floor,
+                                    const stereo::RectifiedGeometry& geometry, double min_peak_fraction,
+                                    std::vector<int>& histogram);
 
 class DisparityFilter {
  public:

@@ -13,6 +13,9 @@ constexpr int kSampleStridePx = 4;
 constexpr std::size_t kMaxSamples = 600;
 constexpr std::size_t kMinSamples = 40;
 constexpr int kIterations = 64;
+// Disparity tolerances at kReferenceWidthPx, scaled with the image width (disparity_tolerance_scale): the
+// disparities, and the SAD scatter of the floor's, grow with the focal length, i.e. with the image size.
+constexpr double kReferenceWidthPx = 320.0;
 constexpr double kInlierPx = 0.5;        // SAD disparities on a slanted floor scatter by a few tenths of a pixel
 constexpr double kRefineInlierPx = 0.2;  // the least-squares passes tighten the band against biased neighbours
 constexpr double kNoiseWindowPx = 2.0;   // residuals beyond this are other surfaces, not floor noise
@@ -54,6 +57,11 @@ bool refine(const std::vector<cv::Point3f>& samples, double inlier_px, cv::Vec3d
 }
 
 }  // namespace
+
+double FloorPlane::disparity_tolerance_scale(cv::Size image) {
+  // Never below 1: smaller images keep the tolerances tuned at the reference width.
+  return std::max(1.0, image.width / kReferenceWidthPx);
+}
 
 cv::Rect FloorPlane::sample_region(cv::Size image) {
   const int first_row = static_cast<int>(image.height * (1.0 - kLowerPartFraction));
@@ -107,6 +115,8 @@ bool FloorPlane::fit(const cv::Mat& disparity16, const cv::Rect& exclude, cv::Ve
     }
   }
   if (samples_.size() < kMinSamples) return false;
+  const double tolerance_scale = disparity_tolerance_scale(disparity16.size());
+  const double inlier_px = kInlierPx * tolerance_scale;
   if (samples_.size() > kMaxSamples) {
     // Keep an evenly spread subset: every k-th sample.
     const std::size_t step = (samples_.size() + kMaxSamples - 1) / kMaxSamples;
@@ -127,7 +137,7 @@ bool FloorPlane::fit(const cv::Mat& disparity16, const cv::Rect& exclude, cv::Ve
     }
     if (candidate[1] < kMinSlope) continue;  // not floor-like: do not let a wall or the person win
     std::size_t inliers = 0;
-    for (const cv::Point3f& s : samples_) inliers += residual(candidate, s) <= kInlierPx ? 1 : 0;
+    for (const cv::Point3f& s : samples_) inliers += residual(candidate, s) <= inlier_px ? 1 : 0;
     if (inliers > best_inliers) {
       best_inliers = inliers;
       best = candidate;
@@ -136,13 +146,14 @@ bool FloorPlane::fit(const cv::Mat& disparity16, const cv::Rect& exclude, cv::Ve
   if (static_cast<double>(best_inliers) < kMinInlierRatio * n) return false;
   // Two passes: the RANSAC band first, then a tighter one around the refined plane (pixels of a wall or of the
   // person's feet next to the floor lie in the loose band and would tilt the fit).
-  if (!refine(samples_, kInlierPx, best) || !refine(samples_, kRefineInlierPx, best) || best[1] < kMinSlope) {
+  if (!refine(samples_, inlier_px, best) || !refine(samples_, kRefineInlierPx * tolerance_scale, best) ||
+      best[1] < kMinSlope) {
     return false;
   }
   plane = best;
   // Noise: the median absolute residual of the samples near the plane, as a standard deviation; twice, the
   // second time without the residuals beyond 3 sigma (a wall or the feet next to the floor).
-  double window_px = kNoiseWindowPx;
+  double window_px = kNoiseWindowPx * tolerance_scale;
   for (int pass = 0; pass < 2; ++pass) {
     residuals_.clear();
     for (const cv::Point3f& sample : samples_) {

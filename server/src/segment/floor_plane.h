@@ -29,6 +29,8 @@ class FloorPlane {
   bool fit_due(int refresh_frames) const { return !valid_ || frames_since_fit_ + 1 >= refresh_frames; }
   // The rows a fit samples: the lower part of the image, full width.
   static cv::Rect sample_region(cv::Size image);
+  // Factor on the fit's disparity tolerances (inlier bands, noise window) for an image of this size.
+  static double disparity_tolerance_scale(cv::Size image);
 
   double disparity_at(double u, double v) const { return a_ * u + b_ * v + c_; }
   // Height of the camera above the floor, f*B / |n| with n = (a f, b f, a cx + b cy + c) the plane's normal in

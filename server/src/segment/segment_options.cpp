@@ -15,6 +15,7 @@ std::vector<std::string> SegmentOptions::validate() const {
   v.odd_in_range("close_kernel_px", close_kernel_px, 1, 31);
   v.in_range("min_person_fraction", min_person_fraction, 0.0, 0.5);
   v.in_range("memory_frames", memory_frames, 0, 100000);
+  v.in_range("background_peak_fraction", background_peak_fraction, 0.0, 1.0);
   return v.take();
 }
 

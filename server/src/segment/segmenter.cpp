@@ -13,6 +13,12 @@ namespace {
 
 constexpr double kSeedQuantile = 0.75;  // of the disparities under the motion mask: the nearest surface
 constexpr int kMinSeedSamples = 10;
+constexpr double kPersonBoxMargin = 0.1;  // of the box height: the person's box grown for a frame's movement
+
+cv::Rect grown_box(const cv::Rect& box) {
+  const int margin = static_cast<int>(std::lround(kPersonBoxMargin * box.height));
+  return {box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin};
+}
 
 const SegmentOptions& checked(const SegmentOptions& options) {
   const std::vector<std::string> errors = options.validate();
@@ -90,8 +96,12 @@ bool Segmenter::motion_seed(const cv::Mat& motion, const cv::Mat& previous_dispa
   if (!disparity_px || !(*disparity_px > 0)) return false;
   seed.disparity_px = *disparity_px;
   seed.window = grown_window(stats.bbox);
+  seed.person_box = grown_box(stats.bbox);
   // The remembered body too, so that it is segmented whole even when only an arm moves.
-  if (memory_.valid) seed.window |= grown_window(memory_.bbox);
+  if (memory_.valid) {
+    seed.window |= grown_window(memory_.bbox);
+    seed.person_box |= grown_box(memory_.bbox);
+  }
   seed.from_motion = true;
   return true;
 }
@@ -101,13 +111,16 @@ bool Segmenter::memory_seed(Seed& seed) const {
   seed.com_px = memory_.com_px;
   seed.disparity_px = memory_.disparity_px;
   seed.window = grown_window(memory_.bbox);
+  seed.person_box = grown_box(memory_.bbox);
   seed.from_motion = false;
   return true;
 }
 
 bool Segmenter::segment_from(const Seed& seed, const cv::Mat& motion, const cv::Mat& disparity16, Silhouette& person) {
-  const DisparityBand band = band_around(seed.disparity_px, options_.depth_band_m, geometry_);
   const FloorPlane* floor = result_.floor_valid ? &floor_ : nullptr;
+  const DisparityBand band = cut_before_background(band_around(seed.disparity_px, options_.depth_band_m, geometry_),
+                                                   seed.disparity_px, disparity16, seed.window, seed.person_box, floor,
+                                                   geometry_, options_.background_peak_fraction, histogram_);
   const cv::Mat& region = filter_.filter(disparity16, seed.window, band, floor, options_.floor_margin_m);
 
   const int min_area_px =

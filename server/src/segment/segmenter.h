@@ -36,6 +36,9 @@ struct SegmentOptions {
   int close_kernel_px = 5;              // morphological closing of the filtered region (odd)
   double min_person_fraction = 0.002;   // silhouette area / image area below which nobody is there
   int memory_frames = 45;               // frames the last person is kept while nothing moves
+  // Report 5.1, a person near the background: a far surface in the band holding this share of the search
+  // window's disparities outside the person cuts the band's far end (cut_before_background); 1 disables it.
+  double background_peak_fraction = 0.15;
 
   std::vector<std::string> validate() const;
 };
@@ -79,6 +82,7 @@ class Segmenter {
     cv::Point2d com_px;
     double disparity_px = 0;
     cv::Rect window;
+    cv::Rect person_box;  // where the person may be: the rest of the window is background
     bool from_motion = false;
   };
   // The last silhouette, used as the seed while nothing moves (report 3.2: the disparity filter segments the

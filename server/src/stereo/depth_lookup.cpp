@@ -1,6 +1,8 @@
 #include "stereo/depth_lookup.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/check.h"
 #include "stereo/matcher.h"
@@ -39,6 +41,39 @@ std::optional<double> DepthLookup::roi_average(const cv::Point2d& pixel, int rad
   }
   if (count == 0) return std::nullopt;
   return static_cast<double>(sum) / count / kDisparityScale;
+}
+
+bool DepthLookup::in_run(int x, int y) const {
+  return mask_.empty() ? disparity16_.at<short>(y, x) >= min_valid_ : mask_.at<unsigned char>(y, x) != 0;
+}
+
+std::optional<double> DepthLookup::band_disparity(const cv::Point2d& from, const cv::Point2d& to,
+                                                  double inner_fraction) const {
+  const int y0 = std::max(0, static_cast<int>(std::lround(std::min(from.y, to.y))));
+  const int y1 = std::min(disparity16_.rows - 1, static_cast<int>(std::lround(std::max(from.y, to.y))));
+  const double dy = to.y - from.y;
+  const double margin_fraction = 0.5 * (1.0 - std::clamp(inner_fraction, 0.0, 1.0));
+  std::vector<short> values;
+  for (int y = y0; y <= y1; ++y) {
+    const double t = std::abs(dy) > 0 ? (y - from.y) / dy : 0.0;
+    const int x = static_cast<int>(std::lround(from.x + t * (to.x - from.x)));
+    if (x < 0 || x >= disparity16_.cols || !in_run(x, y)) continue;
+    int first = x, last = x;
+    while (first > 0 && in_run(first - 1, y)) --first;
+    while (last < disparity16_.cols - 1 && in_run(last + 1, y)) ++last;
+    const int margin = static_cast<int>(std::floor(margin_fraction * (last - first + 1)));
+    const short* row = disparity16_.ptr<short>(y);
+    for (int c = first + margin; c <= last - margin; ++c) {
+      if (valid_at(c, y)) values.push_back(row[c]);
+    }
+  }
+  if (values.empty()) return std::nullopt;
+  // Interquartile mean: robust like a median, but not stepping in the matcher's 1/16 px quanta.
+  std::sort(values.begin(), values.end());
+  const std::size_t lo = values.size() / 4, hi = std::max(lo + 1, values.size() - values.size() / 4);
+  long long sum = 0;
+  for (std::size_t i = lo; i < hi; ++i) sum += values[i];
+  return static_cast<double>(sum) / static_cast<double>(hi - lo) / kDisparityScale;
 }
 
 std::optional<DepthSample> DepthLookup::disparity_at(const cv::Point2d& pixel) {

@@ -32,6 +32,11 @@ class DepthLookup {
   std::optional<cv::Point3d> point_at(const cv::Point2d& pixel, core::DepthSource* source = nullptr);
   // Mean valid disparity in a square of half size radius (mask-aware); nullopt when none.
   std::optional<double> roi_average(const cv::Point2d& pixel, int radius_px) const;
+  // Interquartile mean (sub-pixel) of the valid disparities of a band of rows from `from` to `to`: in each row
+  // the mask run (without a mask: the run of valid disparities) through the segment's point, only its middle
+  // inner_fraction, since the SAD window fattens the silhouette's edges. Many interior pixels of one body part:
+  // far steadier than one pixel. nullopt when the band holds no valid disparity.
+  std::optional<double> band_disparity(const cv::Point2d& from, const cv::Point2d& to, double inner_fraction) const;
 
   const RectifiedGeometry& geometry() const { return geometry_; }
   const core::DepthLookupStats& stats() const { return stats_; }
@@ -39,6 +44,7 @@ class DepthLookup {
 
  private:
   bool valid_at(int x, int y) const;
+  bool in_run(int x, int y) const;  // inside the mask, or (no mask) a valid disparity
 
   const cv::Mat& disparity16_;
   const RectifiedGeometry& geometry_;

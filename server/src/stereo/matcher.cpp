@@ -1,5 +1,7 @@
 #include "stereo/matcher.h"
 
+#include <opencv2/core/utility.hpp>
+
 #include <algorithm>
 
 #include "core/check.h"
@@ -16,9 +18,7 @@ void quantize(int& begin, int& end, int quantum, int limit) {
   begin = std::max(0, end - wanted);
 }
 
-}  // namespace
-
-Matcher::Matcher(const StereoOptions& options) : options_(options) {
+cv::Ptr<cv::StereoMatcher> create_matcher(const StereoOptions& options) {
   if (options.matcher == MatcherKind::kBlockMatching) {
     cv::Ptr<cv::StereoBM> bm = cv::StereoBM::create(options.num_disparities, options.block_size);
     bm->setPreFilterType(cv::StereoBM::PREFILTER_NORMALIZED_RESPONSE);
@@ -30,22 +30,29 @@ Matcher::Matcher(const StereoOptions& options) : options_(options) {
     bm->setSpeckleWindowSize(options.speckle_window_size);
     bm->setSpeckleRange(options.speckle_range * kDisparityScale);
     bm->setDisp12MaxDiff(-1);
-    matcher_ = bm;
-  } else {
-    const int channels = 1;
-    const int p1 = 8 * channels * options.block_size * options.block_size;
-    cv::Ptr<cv::StereoSGBM> sgbm =
-        cv::StereoSGBM::create(options.min_disparity, options.num_disparities, options.block_size, p1, 4 * p1, -1,
-                               options.prefilter_cap, options.uniqueness_ratio, options.speckle_window_size,
-                               options.speckle_range * kDisparityScale, cv::StereoSGBM::MODE_SGBM);
-    matcher_ = sgbm;
+    return bm;
   }
+  const int channels = 1;
+  const int p1 = 8 * channels * options.block_size * options.block_size;
+  cv::Ptr<cv::StereoSGBM> sgbm =
+      cv::StereoSGBM::create(options.min_disparity, options.num_disparities, options.block_size, p1, 4 * p1, -1,
+                             options.prefilter_cap, options.uniqueness_ratio, options.speckle_window_size,
+                             options.speckle_range * kDisparityScale, cv::StereoSGBM::MODE_SGBM);
+  return sgbm;
+}
+
+}  // namespace
+
+Matcher::Matcher(const StereoOptions& options) : options_(options) {
+  matchers_[0] = create_matcher(options);
+  // The second band's matcher only where bands are used.
+  if (supports_regions() && options.band_split) matchers_[1] = create_matcher(options);
 }
 
 void Matcher::compute(const cv::Mat& left, const cv::Mat& right, cv::Mat& disparity16) const {
   SMC_CHECK(left.type() == CV_8UC1 && right.type() == CV_8UC1, "grey 8-bit images expected");
   SMC_CHECK(left.size() == right.size(), left.size() << " vs " << right.size());
-  matcher_->compute(left, right, disparity16);
+  matchers_[0]->compute(left, right, disparity16);
 }
 
 cv::Rect Matcher::crop_for(const cv::Rect& region, cv::Size image) const {
@@ -77,9 +84,38 @@ void Matcher::compute_region(const cv::Mat& left, const cv::Mat& right, const cv
             left.size() << " " << right.size() << " " << disparity16.size());
   const cv::Rect inside = region & cv::Rect(0, 0, left.cols, left.rows);
   if (inside.empty()) return;
-  const cv::Rect crop = crop_for(inside, left.size());
-  matcher_->compute(left(crop), right(crop), crop_disparity_);
-  crop_disparity_(inside - crop.tl()).copyTo(disparity16(inside));
+  const int bands = bands_for(inside, cv::getNumThreads());
+  if (bands == 1) {
+    match_crop(0, left, right, inside, disparity16);
+    return;
+  }
+  // Each band writes only its own rows of disparity16 and uses only its own matcher and scratch.
+  cv::parallel_for_(
+      cv::Range(0, bands),
+      [&](const cv::Range& range) {
+        for (int band = range.start; band < range.end; ++band) {
+          match_crop(band, left, right, band_of(inside, band, bands), disparity16);
+        }
+      },
+      bands);
+}
+
+void Matcher::match_crop(int slot, const cv::Mat& left, const cv::Mat& right, const cv::Rect& region,
+                         cv::Mat& disparity16) {
+  const cv::Rect crop = crop_for(region, left.size());
+  cv::Mat& scratch = crop_disparity_[static_cast<std::size_t>(slot)];
+  matchers_[static_cast<std::size_t>(slot)]->compute(left(crop), right(crop), scratch);
+  scratch(region - crop.tl()).copyTo(disparity16(region));
+}
+
+int Matcher::bands_for(const cv::Rect& region, int threads) const {
+  if (!options_.band_split || threads < 2 || !supports_regions()) return 1;
+  return region.height >= kBands * kMinBandRows ? kBands : 1;
+}
+
+cv::Rect Matcher::band_of(const cv::Rect& region, int band, int bands) {
+  const int top = region.y + region.height * band / bands, bottom = region.y + region.height * (band + 1) / bands;
+  return {region.x, top, region.width, bottom - top};
 }
 
 }  // namespace smc::stereo

@@ -6,10 +6,17 @@
 // copies the region's disparities into the full-size output, so that inside the region they are those of the
 // full-frame match. StereoBM is local, so this holds pixel for pixel except for a speckle component cut by the
 // crop's edge; SGBM aggregates along whole image paths and has no regions (supports_regions() is false).
+// Band split (issue 7, both cores): with stereo.band_split and more than one OpenCV thread, a tall region is
+// matched as two horizontal bands, each through its own StereoBM on its own thread (cv::parallel_for_); each
+// band's crop reaches beyond the band as a region's crop does, so the disparities are those of the region's
+// match except, again, for a speckle component cut by the crop's edge. (StereoBM splits only images whose
+// width times disparities is large, never the crops of a person.)
 // Thread-safety: not thread-safe (the matcher owns scratch buffers); use one per thread.
 #pragma once
 
 #include <opencv2/calib3d.hpp>
+
+#include <array>
 
 #include "stereo/stereo_options.h"
 
@@ -40,11 +47,21 @@ class Matcher {
   static constexpr int kSpeckleMarginPx = 8;
   // Crop sizes are rounded up to this so that StereoBM's buffers are reallocated rarely.
   static constexpr int kCropQuantumPx = 32;
+  static constexpr int kBands = 2;
+  // A region is split only when each band keeps at least this many rows: below it, the rows both crops
+  // match twice (their reach beyond the band) cost more than the second thread saves.
+  static constexpr int kMinBandRows = 48;
+  // The bands a region is matched as on this thread count (1: no split), and the band i of them.
+  int bands_for(const cv::Rect& region, int threads) const;
+  static cv::Rect band_of(const cv::Rect& region, int band, int bands);
 
  private:
+  void match_crop(int slot, const cv::Mat& left, const cv::Mat& right, const cv::Rect& region, cv::Mat& disparity16);
+
   StereoOptions options_;
-  cv::Ptr<cv::StereoMatcher> matcher_;
-  cv::Mat crop_disparity_;
+  // One StereoBM and one scratch crop per band: a StereoBM is not reentrant.
+  std::array<cv::Ptr<cv::StereoMatcher>, kBands> matchers_;
+  std::array<cv::Mat, kBands> crop_disparity_;
 };
 
 }  // namespace smc::stereo

@@ -1,5 +1,8 @@
 #include "stereo/stereo_options.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/check.h"
 #include "core/validation.h"
 
@@ -14,6 +17,7 @@ std::vector<std::string> StereoOptions::validate() const {
   core::Validator v("stereo");
   v.positive_multiple_of("num_disparities", num_disparities, 16);
   v.in_range("num_disparities", num_disparities, 16, 512);
+  v.in_range("nearest_depth_m", nearest_depth_m, 0.0, 100.0);
   v.in_range("min_disparity", min_disparity, -128, 128);
   v.odd_in_range("block_size", block_size, 5, 21);
   v.in_range("prefilter_cap", prefilter_cap, 1, 63);
@@ -29,6 +33,16 @@ std::vector<std::string> StereoOptions::validate() const {
     v.in_range("process_height", process_height, kMinProcessSide, kMaxProcessSide);
   }
   return v.take();
+}
+
+StereoOptions with_depth_range(const StereoOptions& options, double focal_baseline_px_m) {
+  StereoOptions result = options;
+  if (options.nearest_depth_m <= 0 || focal_baseline_px_m <= 0) return result;
+  constexpr int kMultiple = 16, kMaxDisparities = 512;  // StereoBM's granularity; validate()'s upper bound
+  const double nearest_px = focal_baseline_px_m / options.nearest_depth_m - options.min_disparity;
+  const int wanted = static_cast<int>(std::ceil(nearest_px / kMultiple)) * kMultiple;
+  result.num_disparities = std::min(kMaxDisparities, std::max(options.num_disparities, wanted));
+  return result;
 }
 
 std::string to_string(MatcherKind kind) { return kind == MatcherKind::kBlockMatching ? "bm" : "sgbm"; }

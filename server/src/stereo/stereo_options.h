@@ -14,7 +14,11 @@ enum class MatcherKind { kBlockMatching, kSemiGlobal };
 
 struct StereoOptions {
   MatcherKind matcher = MatcherKind::kBlockMatching;  // "bm" = OpenCV StereoBM (SAD, as the report), "sgbm"
-  int num_disparities = 32;       // disparity range searched, multiple of 16; 32 px covers 0.9 m..infinity at 320x240
+  int num_disparities = 32;  // disparity range searched, multiple of 16; 32 px covers 0.9 m..infinity at 320x240
+  // Issue 7: the range searched is at least the disparity of this depth at the processing size, rounded up to a
+  // multiple of 16 (with_depth_range), so a larger image still sees a person this near: 48 at 1280x720, where
+  // 32 px stop at 3.6 m. The nearest distance the product supports; 0: num_disparities exactly.
+  double nearest_depth_m = 2.5;
   int min_disparity = 0;          // 0: objects at infinity can be seen (report 3.3, "Disparity Range")
   int block_size = 9;             // correlation mask (report: 9x9)
   int prefilter_cap = 31;         // normalised-response prefilter, stands in for the Triclops edge option
@@ -33,6 +37,9 @@ struct StereoOptions {
   // stereo; without it, only disparities far from the person (which the search window could still reach) differ.
   int roi_margin_px = 32;
   bool roi_search_window = false;
+  // Issue 7, both cores: a tall stereo region is matched as two horizontal bands on two threads (when OpenCV
+  // has more than one); false: one StereoBM call per region.
+  bool band_split = true;
   // Issue 7: the size images are rectified, matched and segmented at (the camera's images resampled to it, the
   // calibration scaled accordingly); results are reported in the camera's rectified pixels. 0 x 0: the camera's.
   int process_width = 0;
@@ -42,6 +49,9 @@ struct StereoOptions {
 
   std::vector<std::string> validate() const;
 };
+
+// options with num_disparities raised to cover nearest_depth_m for a rig of focal_px * baseline_m (pixel metres).
+StereoOptions with_depth_range(const StereoOptions& options, double focal_baseline_px_m);
 
 std::string to_string(MatcherKind kind);
 // Parses "bm" or "sgbm"; throws core::InputError otherwise.

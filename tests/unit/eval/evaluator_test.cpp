@@ -140,6 +140,25 @@ TEST(Score, SwapRateIsZeroWithoutFramesToCompare) {
   EXPECT_DOUBLE_EQ(report.left_right_swap_rate(), 0.0);
 }
 
+// A synthetic walk that starts again jumps across the room in one frame: no speed window over the jump is scored.
+TEST(Score, SpeedIsNotScoredAcrossATeleportInTheTruth) {
+  std::vector<capture::GroundTruthRow> truth;
+  std::vector<core::FrameResult> results;
+  for (std::int64_t frame = 0; frame < 20; ++frame) {
+    capture::GroundTruthRow row = truth_row(frame);
+    const double x = (frame < 10 ? frame : frame - 100) * 0.04;  // 1.2 m/s, then 4 m back at frame 10
+    row[Keypoint::kWaist].position_m = {x, 0.0, 3.5};
+    truth.push_back(row);
+    core::FrameResult r = result_frame(frame, 0.0, false);
+    r.people.front().metrics.speed_mps = 1.2;
+    results.push_back(r);
+  }
+  const EvaluationReport report = score(results, truth, kImage, 5);
+  // Windows end at frames 5..19; those ending at 10..14 hold the jump from frame 9 to 10.
+  EXPECT_EQ(report.speed_error_mps.count(), 10);
+  EXPECT_NEAR(report.speed_error_mps.mean(), 0.0, 1e-9);
+}
+
 TEST(EvaluationReport, MergePoolsFramesAndKeepsACommonScenario) {
   EvaluationReport a = score({result_frame(0, 4.0, false)}, {truth_row(0)}, kImage, 5);
   EvaluationReport b = score({result_frame(0, 8.0, true)}, {truth_row(0)}, kImage, 5);
@@ -189,6 +208,44 @@ TEST(EvaluationReport, TableNamesTheScenarioAndTheNewColumns) {
   EXPECT_THAT(table, HasSubstr("% height"));
   EXPECT_THAT(table, HasSubstr(">20 px"));
   EXPECT_THAT(table, HasSubstr("left/right feet swapped in 0.0 % of 1 frames"));
+}
+
+// Level 4 emits head, neck, waist and the feet; the knees and hands (level 6) are never emitted and must not
+// pull the lowest detection rate to 0.
+TEST(EvaluationReport, LowestDetectionRateUsesTheJointsOfTheLevelInUse) {
+  std::vector<core::FrameResult> results;
+  std::vector<capture::GroundTruthRow> truth;
+  for (int frame = 0; frame < 4; ++frame) {
+    core::FrameResult r = result_frame(frame, 0.0, false);
+    core::Skeleton& s = r.people.front().skeleton;
+    s[Keypoint::kNeck] = estimate_at({100, 100});
+    s[Keypoint::kWaist] = estimate_at({100, 100});
+    if (frame == 3) s[Keypoint::kFootLeft].found = false;  // detected in 3 of 4 frames
+    results.push_back(r);
+    truth.push_back(truth_row(frame));
+  }
+  const EvaluationReport report = score(results, truth, kImage, 5);
+  EXPECT_EQ(report.level_frames[4], 4);
+  EXPECT_EQ(report.level_in_use(), 4);
+  EXPECT_DOUBLE_EQ(report.joints.at("knee_left").detection_rate(), 0.0);
+  EXPECT_DOUBLE_EQ(report.lowest_level_detection_rate(), 0.75);
+  const std::string summary = summary_table({report});
+  EXPECT_THAT(summary, HasSubstr("  75.0 "));
+  const nlohmann::json json = report.to_json();
+  EXPECT_EQ(json["model_level"], 4);
+  EXPECT_EQ(json["model_level_frames"][4], 4);
+  EXPECT_DOUBLE_EQ(json["lowest_level_detection_rate"].get<double>(), 0.75);
+}
+
+TEST(EvaluationReport, LevelInUseIsTheLevelOfMostFramesAndMerges) {
+  EvaluationReport a, b;
+  a.level_frames = {10, 0, 0, 3, 0, 2, 0};
+  EXPECT_EQ(a.level_in_use(), 3);  // frames without a person (index 0) do not count
+  b.level_frames = {0, 0, 0, 0, 0, 4, 0};
+  a.merge(b);
+  EXPECT_EQ(a.level_frames[5], 6);
+  EXPECT_EQ(a.level_in_use(), 5);
+  EXPECT_EQ(EvaluationReport{}.level_in_use(), 0);
 }
 
 }  // namespace

@@ -105,6 +105,31 @@ TEST_F(MetricsFixture, SpeedAndAccelerationFromTheWaistTrack) {
   EXPECT_NEAR(metrics.accel_mps2, 0.0, 1e-6);
 }
 
+TEST_F(MetricsFixture, ARestartedWaistTrackRestartsTheFilteredSpeed) {
+  const cv::Mat mask = walker_mask();
+  MetricsTracker tracker{MetricsOptions{}};
+  core::Metrics metrics;
+  for (int i = 0; i < 16; ++i) {
+    // The walker leaves on the right and re-enters on the left at frame 10; the tracker restarts there.
+    const double x = i < 10 ? 1.6 + i * 0.04 : -1.8 + (i - 10) * 0.04;
+    core::Skeleton skeleton = skeleton_with_waist({160, 130}, {x, 0.1, 3.5});
+    skeleton[Keypoint::kWaist].track = core::TrackState::kFiltered;
+    metrics = update(tracker, mask, skeleton, i * kFrameS);
+    EXPECT_EQ(std::isnan(metrics.speed_filtered_mps), i < 5 || (i >= 10 && i < 15)) << i;
+    if (std::isfinite(metrics.speed_filtered_mps)) {
+      EXPECT_NEAR(metrics.speed_filtered_mps, 1.2, 1e-6) << i;
+    }
+  }
+}
+
+TEST(MetricsOptions, RejectsANonPositiveStepSpeedLimit) {
+  MetricsOptions options;
+  options.max_filtered_step_speed_mps = 0;
+  const std::vector<std::string> errors = options.validate();
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors.front().find("max_filtered_step_speed_mps"), std::string::npos);
+}
+
 TEST_F(MetricsFixture, NoWaistDepthMeansNoCentreOfMassAndNoSpeed) {
   const cv::Mat mask = walker_mask();
   MetricsTracker tracker{MetricsOptions{}};

@@ -65,6 +65,24 @@ TEST(SpeedEstimator, AGapInTheTrackStartsAgain) {
   EXPECT_TRUE(std::isnan(k.accel_mps2));
 }
 
+TEST(SpeedEstimator, AStepFasterThanTheLimitStartsAgain) {
+  SpeedEstimator estimator(5, 0.5, 10.0);
+  for (int i = 0; i < 12; ++i) estimator.update({1.6 + i * 0.04, 1, 3}, i * kFrameS);
+  // The track restarts 3.4 m away one frame later (a re-entry): 100 m/s is not the person's speed.
+  Kinematics k = estimator.update({-1.8, 1, 3}, 12 * kFrameS);
+  EXPECT_TRUE(std::isnan(k.speed_mps));
+  for (int i = 1; i <= 5; ++i) k = estimator.update({-1.8 + i * 0.04, 1, 3}, (12 + i) * kFrameS);
+  EXPECT_NEAR(k.speed_mps, 1.2, 1e-9);
+}
+
+TEST(SpeedEstimator, AStepBelowTheLimitIsMotion) {
+  SpeedEstimator estimator(5, 0.5, 10.0);
+  Kinematics k;
+  // 0.3 m a frame (9 m/s) is within the limit: the speed is measured, not restarted.
+  for (int i = 0; i <= 5; ++i) k = estimator.update({i * 0.3, 1, 3}, i * kFrameS);
+  EXPECT_NEAR(k.speed_mps, 9.0, 1e-9);
+}
+
 TEST(CyclicArea, CountsThePixelsBelowTheCentreOfMass) {
   // Eq. 3.10 on a hand-drawn mask: rows from the row of the centre of mass down.
   cv::Mat mask = cv::Mat::zeros(100, 100, CV_8UC1);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <vector>
 
@@ -159,6 +160,39 @@ TEST(ProcessSize, RefusesALargerOrDistortedProcessingSize) {
   const std::vector<std::string> errors = config.validate();
   ASSERT_FALSE(errors.empty());
   EXPECT_NE(errors.front().find("stereo.process_width"), std::string::npos) << errors.front();
+}
+
+// A session replayed from its raw recording must give the live CSV: after reset() the pipeline forgets every
+// earlier frame (differencing, tracks, sides, frame quality, metrics) and runs as a fresh one.
+TEST(FramePipelineReset, ForgetsEarlierFramesEntirely) {
+  const std::vector<core::StereoFrame> frames = load_frames();
+  ASSERT_EQ(static_cast<int>(frames.size()), kFrames);
+  const std::vector<core::StereoFrame> tail(frames.begin() + kFrames / 2, frames.end());
+  const std::vector<core::FrameResult> fresh = run(Config{}, tail);
+  FramePipeline pipeline(Config{}, calibration());
+  for (int i = 0; i < kFrames / 2; ++i) pipeline.process(frames[static_cast<std::size_t>(i)]);
+  pipeline.reset();
+  int compared = 0;
+  for (std::size_t i = 0; i < tail.size(); ++i) {
+    const core::FrameResult replayed = pipeline.process(tail[i]);
+    ASSERT_EQ(replayed.people.size(), fresh[i].people.size()) << "frame " << tail[i].index;
+    for (std::size_t p = 0; p < replayed.people.size(); ++p) {
+      const core::Skeleton& a = replayed.people[p].skeleton;
+      const core::Skeleton& b = fresh[i].people[p].skeleton;
+      EXPECT_EQ(std::isnan(a.quality), std::isnan(b.quality));
+      if (!std::isnan(a.quality)) {
+        EXPECT_DOUBLE_EQ(a.quality, b.quality) << "frame " << tail[i].index;
+      }
+      for (const core::Keypoint k : core::keypoints_of_level(6)) {
+        EXPECT_EQ(a[k].found, b[k].found) << core::name_of(k);
+        EXPECT_DOUBLE_EQ(a[k].confidence, b[k].confidence) << core::name_of(k) << " frame " << tail[i].index;
+        EXPECT_DOUBLE_EQ(a[k].position_m.x, b[k].position_m.x) << core::name_of(k);
+      }
+      EXPECT_EQ(std::isnan(replayed.people[p].metrics.speed_mps), std::isnan(fresh[i].people[p].metrics.speed_mps));
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, kFrames / 4);
 }
 
 }  // namespace

@@ -118,11 +118,35 @@ TEST(SideKeeper, SwapsWhenTheEvidenceKeepsDisagreeing) {
   EXPECT_EQ(keeper.assign(candidates, SideVote{0, 0.6}, true, 120.0), 0);
 }
 
-TEST(SideKeeper, FacingTheCameraFollowsTheImageOrder) {
+TEST(SideKeeper, FacingTheCameraFollowsTheImageOrderSoon) {
   SideKeeper keeper;
   const std::array<cv::Point2d, 2> candidates = {cv::Point2d(100, 200), cv::Point2d(130, 200)};
-  EXPECT_EQ(keeper.assign(candidates, SideVote{1, 0.2}, false, 120.0), 1);
-  EXPECT_EQ(keeper.assign(candidates, SideVote{0, 0.2}, false, 120.0), 0);
+  EXPECT_EQ(keeper.assign(candidates, SideVote{1, 0.9}, false, 120.0), 1);
+  // Facing the camera a clear image order outweighs the identity carried over within two frames.
+  keeper.assign(candidates, SideVote{0, 0.9}, false, 120.0);
+  EXPECT_EQ(keeper.assign(candidates, SideVote{0, 0.9}, false, 120.0), 0);
+}
+
+TEST(SideKeeper, FollowsEachFootThroughItsOwnMovement) {
+  // Feet that trade image order without any vote (no depth, no direction) keep their labels by continuity.
+  SideKeeper keeper;
+  EXPECT_EQ(keeper.assign({cv::Point2d(100, 200), cv::Point2d(140, 200)}, SideVote{1, 1.0}, true, 120.0), 1);
+  // The left foot swings (lifted) from x = 140 backward past the planted right foot at x = 100.
+  for (int frame = 1; frame <= 10; ++frame) {
+    std::array<cv::Point2d, 2> candidates = {cv::Point2d(140 - 7 * frame, 194), cv::Point2d(100, 200)};
+    const int true_left = candidates[0].x <= candidates[1].x ? 0 : 1;
+    if (true_left == 1) std::swap(candidates[0], candidates[1]);
+    EXPECT_EQ(keeper.assign(candidates, SideVote{}, true, 120.0), true_left) << "frame " << frame;
+  }
+}
+
+TEST(SideKeeper, ResetForgetsTheIdentity) {
+  SideKeeper keeper;
+  const std::array<cv::Point2d, 2> candidates = {cv::Point2d(100, 200), cv::Point2d(130, 200)};
+  EXPECT_EQ(keeper.assign(candidates, SideVote{1, 1.0}, true, 120.0), 1);
+  keeper.reset();
+  EXPECT_EQ(keeper.evidence(), 0.0);
+  EXPECT_EQ(keeper.assign(candidates, SideVote{0, 0.2}, true, 120.0), 0);
 }
 
 }  // namespace

@@ -273,6 +273,7 @@ TEST_F(PoseFixture, LeftAndRightFollowTheMovementDirection) {
 TEST_F(PoseFixture, ThreeDimensionsComeFromTheDisparityWithConfidence) {
   const cv::Mat mask = test::draw_stick_figure();
   PoseOptions options;
+  options.trunk_depth_from_torso = false;  // the per-pixel lookup (report 3.3) is what this checks
   options.joint_depth_offset_m = 0.0;
   const core::Skeleton s = estimate(mask, options);
   ASSERT_EQ(s.model_level, 5);
@@ -298,6 +299,7 @@ TEST_F(PoseFixture, ThreeDimensionsComeFromTheDisparityWithConfidence) {
 TEST_F(PoseFixture, JointsArePushedBackAlongTheirRays) {
   const cv::Mat mask = test::draw_stick_figure();
   PoseOptions options;
+  options.trunk_depth_from_torso = false;  // the per-pixel lookup (report 3.3) is what this checks
   options.joint_depth_offset_m = 0.1;
   const core::Skeleton s = estimate(mask, options);
   ASSERT_EQ(s.model_level, 5);
@@ -316,6 +318,7 @@ TEST_F(PoseFixture, HolesInTheDisparityUseTheRoiThenTheBodyDepth) {
   disparity_(cv::Rect(0, 0, 320, 60)).setTo(test::to_fixed(kPersonPx));  // only the head has disparity
   disparity_(cv::Rect(155, 44, 11, 11)).setTo(0);  // but not at or next to the head key point itself
   PoseOptions options;
+  options.trunk_depth_from_torso = false;  // the per-pixel lookup (report 3.3) is what this checks
   options.joint_depth_offset_m = 0.0;
   const core::Skeleton s = estimate(mask, options);
   ASSERT_EQ(s.model_level, 5);

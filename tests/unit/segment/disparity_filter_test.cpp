@@ -69,5 +69,53 @@ TEST(DisparityFilter, RemovesANoisyFloorButKeepsWhatStandsOnIt) {
   EXPECT_EQ(cv::countNonZero(region(cv::Rect(140, 80, 40, 100))), 40 * 100);
 }
 
+// Report 5.1: a wall 0.5 m behind the person lies in the band (+- 0.6 m) and would join the silhouette.
+TEST(BackgroundCut, MovesTheBandsFarEndInFrontOfANearWall) {
+  const stereo::RectifiedGeometry g = test::make_geometry();
+  const double person_px = 8.0;
+  const double wall_px = g.disparity_at_depth(g.depth_at_disparity(person_px) + 0.5);
+  cv::Mat d = test::constant_disparity(g.image_size, wall_px);
+  cv::RNG rng(3);
+  for (int v = 0; v < d.rows; ++v) {
+    for (int u = 0; u < d.cols; ++u) d.at<short>(v, u) = test::to_fixed(wall_px + rng.gaussian(0.1));
+  }
+  const cv::Rect person(140, 60, 40, 120);
+  d(person).setTo(test::to_fixed(person_px));
+  const DisparityBand band = band_around(person_px, 0.6, g);
+  ASSERT_TRUE(band.contains(test::to_fixed(wall_px)));
+  std::vector<int> histogram;
+  const cv::Rect window(80, 20, 160, 200);
+  const DisparityBand cut = cut_before_background(band, person_px, d, window, person, nullptr, g, 0.15, histogram);
+  EXPECT_FALSE(cut.contains(test::to_fixed(wall_px)));
+  EXPECT_FALSE(cut.contains(test::to_fixed(wall_px + 0.15))) << "the wall's noise stays out";
+  EXPECT_TRUE(cut.contains(test::to_fixed(person_px)));
+  EXPECT_TRUE(cut.contains(test::to_fixed(0.5 * (person_px + wall_px) + 0.1))) << "the person's far side stays in";
+  EXPECT_EQ(cut.high16, band.high16);
+
+  DisparityFilter filter(5);
+  const cv::Mat& region = filter.filter(d, window, cut, nullptr, 0.04);
+  EXPECT_EQ(cv::countNonZero(region), person.area());
+}
+
+TEST(BackgroundCut, KeepsTheBandWhenTheBackgroundIsFarOrNearTheSameDepth) {
+  const stereo::RectifiedGeometry g = test::make_geometry();
+  const double person_px = 8.0;
+  const cv::Rect person(140, 60, 40, 120), window(80, 20, 160, 200);
+  const DisparityBand band = band_around(person_px, 0.6, g);
+  std::vector<int> histogram;
+  for (const double gap_m : {2.0, 0.1}) {  // beyond the band; too close to tell from the person's own depths
+    cv::Mat d = test::constant_disparity(g.image_size, g.disparity_at_depth(g.depth_at_disparity(person_px) + gap_m));
+    d(person).setTo(test::to_fixed(person_px));
+    const DisparityBand cut = cut_before_background(band, person_px, d, window, person, nullptr, g, 0.15, histogram);
+    EXPECT_EQ(cut.low16, band.low16) << gap_m;
+    EXPECT_EQ(cut.high16, band.high16) << gap_m;
+  }
+  // A background surface too small to matter (under the configured share of the window) is left alone.
+  cv::Mat d = test::constant_disparity(g.image_size, 3.0);
+  d(cv::Rect(90, 30, 20, 20)).setTo(test::to_fixed(g.disparity_at_depth(g.depth_at_disparity(person_px) + 0.5)));
+  d(person).setTo(test::to_fixed(person_px));
+  EXPECT_EQ(cut_before_background(band, person_px, d, window, person, nullptr, g, 0.15, histogram).low16, band.low16);
+}
+
 }  // namespace
 }  // namespace smc::segment

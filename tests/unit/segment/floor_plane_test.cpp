@@ -52,6 +52,41 @@ TEST(FloorPlane, MeasuresTheFloorsDisparityNoise) {
   EXPECT_NEAR(noisy.noise_px(), 0.3, 0.06);
 }
 
+// The scene of floor_scene at `scale` times 320x240 (focal length too), with a floor noise of noise_px at
+// 320x240: SAD's disparity scatter, like the disparities, grows with the image size.
+cv::Mat scaled_floor_scene(const stereo::RectifiedGeometry& g, int scale, double noise_px) {
+  cv::Mat d = test::constant_disparity(g.image_size, 3.0 * scale);
+  cv::RNG rng(7);
+  for (int v = 0; v < d.rows; ++v) {
+    const double floor_px = g.baseline_m * (v - g.cy) / kCameraHeightM;
+    if (floor_px < 3.0 * scale) continue;
+    for (int u = 0; u < d.cols; ++u) d.at<short>(v, u) = test::to_fixed(floor_px + rng.gaussian(noise_px * scale));
+  }
+  d(cv::Rect(140 * scale, 80 * scale, 40 * scale, 120 * scale)).setTo(test::to_fixed(8.0 * scale));
+  return d;
+}
+
+TEST(FloorPlane, FitsTheSameSceneAtEverySizeAlike) {
+  // At 1280x960 the 0.5 px inlier band tuned at 320x240 held under a third of the floor: no floor was found,
+  // and the floor joined the person's silhouette. The fit must agree with the 320x240 one up to scale.
+  constexpr double kNoisePx = 0.3;
+  const auto fit = [](int scale, FloorPlane& floor) {
+    const stereo::RectifiedGeometry g =
+        test::make_geometry({320 * scale, 240 * scale}, test::kFocalPx * scale, test::kBaselineM);
+    return floor.update(scaled_floor_scene(g, scale, kNoisePx), g, cv::Rect(), 10);
+  };
+  FloorPlane reference;
+  ASSERT_TRUE(fit(1, reference));
+  for (const int scale : {2, 4}) {
+    SCOPED_TRACE(scale);
+    FloorPlane floor;
+    ASSERT_TRUE(fit(scale, floor));
+    EXPECT_NEAR(floor.camera_height_m(), reference.camera_height_m(), 0.06);  // 5 %: 600 noisy samples
+    EXPECT_NEAR(floor.noise_px() / scale, reference.noise_px(), 0.06);
+    EXPECT_NEAR(floor.disparity_at(50.0 * scale, 220.0 * scale) / scale, reference.disparity_at(50, 220), 0.1);
+  }
+}
+
 TEST(FloorPlane, AWallIsNotAFloor) {
   const stereo::RectifiedGeometry g = test::make_geometry();
   FloorPlane floor;

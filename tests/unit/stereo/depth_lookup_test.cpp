@@ -52,6 +52,36 @@ TEST_F(DepthLookupTest, MaskKeepsBackgroundOutOfTheAverage) {
   EXPECT_DOUBLE_EQ(sample->disparity_px, 9.0);
 }
 
+TEST_F(DepthLookupTest, BandDisparityUsesTheInteriorOfEachRowOnly) {
+  // A body 21 px wide at 8 px, its fattened edges (2 px each side) carrying the background's 2 px.
+  cv::Mat mask = cv::Mat::zeros(240, 320, CV_8UC1);
+  mask(cv::Rect(100, 50, 21, 40)).setTo(255);
+  disparity16_(cv::Rect(100, 50, 21, 40)).setTo(8 * kDisparityScale);
+  disparity16_(cv::Rect(100, 50, 2, 40)).setTo(2 * kDisparityScale);
+  disparity16_(cv::Rect(119, 50, 2, 40)).setTo(2 * kDisparityScale);
+  DepthLookup lookup(disparity16_, geometry_, options_, mask);
+  const std::optional<double> interior = lookup.band_disparity({110, 55}, {110, 85}, 0.5);
+  ASSERT_TRUE(interior);
+  EXPECT_DOUBLE_EQ(*interior, 8.0);
+  // The whole rows hold 4 edge pixels of 21: the interquartile mean still rejects them.
+  const std::optional<double> whole = lookup.band_disparity({110, 55}, {110, 85}, 1.0);
+  ASSERT_TRUE(whole);
+  EXPECT_DOUBLE_EQ(*whole, 8.0);
+}
+
+TEST_F(DepthLookupTest, BandDisparityKeepsSubPixelValuesAndFollowsTheSegment) {
+  cv::Mat mask = cv::Mat::zeros(240, 320, CV_8UC1);
+  mask(cv::Rect(100, 50, 10, 20)).setTo(255);                              // upper part, left
+  mask(cv::Rect(130, 70, 10, 20)).setTo(255);                              // lower part, right
+  disparity16_(cv::Rect(100, 50, 10, 20)).setTo(6 * kDisparityScale + 8);  // 6.5 px
+  disparity16_(cv::Rect(130, 70, 10, 20)).setTo(6 * kDisparityScale + 8);
+  DepthLookup lookup(disparity16_, geometry_, options_, mask);
+  const std::optional<double> band = lookup.band_disparity({105, 50}, {135, 89}, 0.5);
+  ASSERT_TRUE(band);
+  EXPECT_DOUBLE_EQ(*band, 6.5);
+  EXPECT_FALSE(lookup.band_disparity({200, 50}, {200, 89}, 0.5).has_value());  // off the mask
+}
+
 TEST_F(DepthLookupTest, NothingNearbyFailsAndIsCounted) {
   DepthLookup lookup(disparity16_, geometry_, options_);
   EXPECT_FALSE(lookup.point_at({160, 120}).has_value());

@@ -6,29 +6,12 @@
 #include "stereo/matcher.h"
 #include "stereo/rectification.h"
 #include "test_rig.h"
+#include "unit/stereo/textured_pair.h"
 
 namespace smc::stereo {
 namespace {
 
-// A random texture seen by a rectified pair: a far plane (disparity 6) with a near box (disparity 20).
-void make_pair(cv::Size size, cv::Mat& left, cv::Mat& right) {
-  cv::Mat texture(size.height, size.width + 64, CV_8UC1);
-  cv::RNG rng(7);
-  rng.fill(texture, cv::RNG::UNIFORM, 0, 256);
-  cv::GaussianBlur(texture, texture, cv::Size(3, 3), 0.8);
-  left.create(size, CV_8UC1);
-  right.create(size, CV_8UC1);
-  const cv::Rect box(size.width / 3, size.height / 4, size.width / 4, size.height / 2);
-  for (int y = 0; y < size.height; ++y) {
-    for (int x = 0; x < size.width; ++x) {
-      const int d = box.contains(cv::Point(x, y)) ? 20 : 6;
-      left.at<unsigned char>(y, x) = texture.at<unsigned char>(y, x + 32);
-      // right(x - d) = left(x): the right image sees the texture shifted left by the disparity.
-      const int xr = x - d;
-      if (xr >= 0) right.at<unsigned char>(y, xr) = texture.at<unsigned char>(y, x + 32);
-    }
-  }
-}
+void make_pair(cv::Size size, cv::Mat& left, cv::Mat& right) { test::make_textured_pair(size, 7, left, right); }
 
 int differing(const cv::Mat& a, const cv::Mat& b, const cv::Rect& region) {
   cv::Mat diff;

@@ -1,0 +1,131 @@
+#include "pose/joint_depth.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace smc::pose {
+namespace {
+
+using core::Keypoint;
+
+bool lateral(core::Direction d) { return d == core::Direction::kLeftToRight || d == core::Direction::kRightToLeft; }
+
+// A point of the rectified left frame at pixel with depth z (eq. 2.3 through the disparity of that depth).
+cv::Point3d at_depth(const stereo::RectifiedGeometry& geometry, const cv::Point2d& pixel, double depth_m) {
+  return geometry.reproject(pixel, geometry.disparity_at_depth(depth_m));
+}
+
+}  // namespace
+
+double frontal_fraction(const TrunkInputs& trunk) {
+  // Without a heading the movement direction tells front view (or standing) from side view.
+  if (trunk.heading_xz) return std::abs(trunk.heading_xz->y);
+  return lateral(trunk.direction) ? 0.0 : 1.0;
+}
+
+double trunk_centre_offset_m(const PoseOptions& options, const TrunkInputs& trunk) {
+  const double front = frontal_fraction(trunk);
+  const double side = std::sqrt(std::max(0.0, 1.0 - front * front));
+  return std::hypot(options.trunk_half_depth_m * front, options.trunk_half_width_m * side);
+}
+
+JointDepth::JointDepth(const PoseOptions& options, const stereo::DepthLookup& depth, const TrunkInputs& trunk)
+    : options_(options), depth_(depth), trunk_(trunk), centre_row_px_(trunk.waist.y) {
+  const stereo::RectifiedGeometry& geometry = depth.geometry();
+  std::optional<double> disparity_px;
+  if (trunk.neck) {
+    const cv::Point2d middle = 0.5 * (*trunk.neck + trunk.waist);
+    disparity_px = depth.band_disparity(*trunk.neck, trunk.waist, options.torso_inner_fraction);
+    centre_row_px_ = middle.y;
+    const std::optional<double> upper = depth.band_disparity(*trunk.neck, middle, options.torso_inner_fraction);
+    const std::optional<double> lower = depth.band_disparity(middle, trunk.waist, options.torso_inner_fraction);
+    const double rows = 0.5 * (trunk.waist.y - trunk.neck->y);  // between the halves' centres
+    if (disparity_px && upper && lower && *upper > 0 && *lower > 0 && rows > 0) {
+      const double slope = (geometry.depth_at_disparity(*lower) - geometry.depth_at_disparity(*upper)) / rows;
+      // A metre of trunk spans f / z rows: the tilt's tangent in metres per row.
+      const double limit = std::tan(options.max_trunk_tilt_deg * CV_PI / 180.0) *
+                           geometry.depth_at_disparity(*disparity_px) / geometry.focal_px;
+      slope_m_per_px_ = std::clamp(slope, -limit, limit) * frontal_fraction(trunk);
+    }
+  }
+  if (!disparity_px && trunk.person_disparity_px > 0) disparity_px = trunk.person_disparity_px;
+  if (disparity_px && *disparity_px > 0) {
+    centre_depth_m_ = geometry.depth_at_disparity(*disparity_px) + trunk_centre_offset_m(options, trunk);
+  }
+}
+
+double JointDepth::side_offset_m(Keypoint k) const {
+  double half_width_ratio = 0.0, sign = 0.0;
+  switch (k) {
+    case Keypoint::kHipLeft:
+    case Keypoint::kHipRight:
+      half_width_ratio = options_.hip_half_width_ratio;
+      sign = k == Keypoint::kHipLeft ? 1.0 : -1.0;
+      break;
+    case Keypoint::kShoulderLeft:
+    case Keypoint::kShoulderRight:
+      half_width_ratio = options_.shoulder_half_width_ratio;
+      sign = k == Keypoint::kShoulderLeft ? 1.0 : -1.0;
+      break;
+    default:
+      return 0.0;
+  }
+  // Standing still there is no heading: which side is nearer is unknown, so none is moved.
+  if (!trunk_.heading_xz || !centre_depth_m_) return 0.0;
+  const double height_m = trunk_.height_px * *centre_depth_m_ / depth_.geometry().focal_px;
+  // The person's left axis on the floor is (-heading.z, heading.x) (pose/left_right.h): its z part is heading.x.
+  return sign * half_width_ratio * height_m * trunk_.heading_xz->x;
+}
+
+std::optional<double> JointDepth::leg_depth_m(Keypoint k, const cv::Point2d& pixel) const {
+  const double length_px = options_.foot_band_ratio * trunk_.height_px;
+  if (length_px <= 0) return std::nullopt;
+  std::optional<double> disparity_px;
+  if (k == Keypoint::kFootLeft || k == Keypoint::kFootRight) {
+    // The shin above the foot: the foot itself blends into the floor (and is cut off by the floor removal).
+    const cv::Point2d toward = trunk_.com - pixel;
+    const double norm = cv::norm(toward);
+    if (norm <= 0) return std::nullopt;
+    disparity_px = depth_.band_disparity(pixel, pixel + toward * (length_px / norm), options_.torso_inner_fraction);
+    if (!disparity_px || !(*disparity_px > 0)) return std::nullopt;
+    const double shin_m = depth_.geometry().depth_at_disparity(*disparity_px);
+    const double facing_z = trunk_.heading_xz ? trunk_.heading_xz->y : -1.0;
+    const double height_m = trunk_.height_px * shin_m / depth_.geometry().focal_px;
+    return shin_m + options_.joint_depth_offset_m + facing_z * options_.foot_forward_ratio * height_m;
+  } else {
+    const cv::Point2d half(0.0, 0.5 * length_px);
+    disparity_px = depth_.band_disparity(pixel - half, pixel + half, options_.torso_inner_fraction);
+  }
+  if (!disparity_px || !(*disparity_px > 0)) return std::nullopt;
+  return depth_.geometry().depth_at_disparity(*disparity_px) + options_.joint_depth_offset_m;
+}
+
+std::optional<cv::Point3d> JointDepth::point_of(Keypoint k, const cv::Point2d& pixel) const {
+  switch (k) {
+    case Keypoint::kHead:
+    case Keypoint::kNeck:
+    case Keypoint::kWaist:
+    case Keypoint::kHipLeft:
+    case Keypoint::kHipRight:
+    case Keypoint::kShoulderLeft:
+    case Keypoint::kShoulderRight: {
+      if (!centre_depth_m_) return std::nullopt;
+      // Only above the torso's middle (head, neck, shoulders): at the waist the lower half's arms and hands
+      // make the slope cost more than it gains (measured on the synthetic recordings).
+      const double along_m = slope_m_per_px_ * std::min(0.0, pixel.y - centre_row_px_);
+      return at_depth(depth_.geometry(), pixel, *centre_depth_m_ + along_m + side_offset_m(k));
+    }
+    case Keypoint::kFootLeft:
+    case Keypoint::kFootRight:
+    case Keypoint::kKneeLeft:
+    case Keypoint::kKneeRight: {
+      const std::optional<double> z = leg_depth_m(k, pixel);
+      if (!z) return std::nullopt;
+      return at_depth(depth_.geometry(), pixel, *z);
+    }
+    default:
+      return std::nullopt;
+  }
+}
+
+}  // namespace smc::pose

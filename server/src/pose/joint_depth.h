@@ -1,0 +1,66 @@
+// Depth of the joints from many interior pixels of the body part each belongs to (issue 6), instead of the
+// disparity at the joint's own pixel: most joints lie on the silhouette's edge (head top, feet, hips at the
+// sides), where the SAD window fattens the foreground and one pixel of disparity is ~0.4 m at 4 m.
+// Trunk joints (head, neck, waist, hips, shoulders) take the trunk's centre line: the interquartile mean
+// disparity of the torso's interior (neck to waist, middle of each row), moved back from the surface by the
+// trunk's half depth seen from the front or half width seen from the side (the support of an ellipse along the
+// ray, blended by the heading), its depth sloping along the trunk as its upper and lower halves say (camera pitch,
+// lean); hips and shoulders then move by their half width along the person's left axis (the near side toward the
+// camera). Feet and knees take the band of their own leg above (around) them, pushed back by joint_depth_offset_m,
+// a foot also by its length ahead of the shin along the heading. Hands keep their own disparity (they swing).
+// Thread-safety: immutable after construction.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <optional>
+
+#include "core/direction.h"
+#include "core/keypoints.h"
+#include "pose/pose_estimator.h"
+#include "stereo/depth_lookup.h"
+
+namespace smc::pose {
+
+// What one skeleton's depth model is built from (pixels of the rectified left image).
+struct TrunkInputs {
+  std::optional<cv::Point2d> neck;  // the torso band runs from the neck to the waist; without a neck: none
+  cv::Point2d waist;
+  cv::Point2d com;                 // centre of mass: the feet's band runs toward it
+  double height_px = 0;            // the person's height in the image
+  double person_disparity_px = 0;  // the silhouette's robust disparity: used when the torso has none
+  core::Direction direction = core::Direction::kStationary;
+  std::optional<cv::Point2d> heading_xz;  // unit travel direction on the floor (camera x, z)
+};
+
+// The depth behind the surface of the trunk's centre line along the viewing ray: the support of an ellipse of
+// half depth (front to back) and half width (left to right) in the direction of the ray.
+double trunk_centre_offset_m(const PoseOptions& options, const TrunkInputs& trunk);
+// How frontal the view is: 1 seen from the front or back, 0 from the side (|heading z|, else the direction).
+double frontal_fraction(const TrunkInputs& trunk);
+
+class JointDepth {
+ public:
+  JointDepth(const PoseOptions& options, const stereo::DepthLookup& depth, const TrunkInputs& trunk);
+
+  // The 3D point of joint k at pixel from its body part; nullopt when the model has none for it (hands, or no
+  // disparity in the part): then the joint takes its own look-up.
+  std::optional<cv::Point3d> point_of(core::Keypoint k, const cv::Point2d& pixel) const;
+  // Depth (z, metres) of the trunk's centre line at the middle of the torso; nullopt without a disparity.
+  std::optional<double> centre_depth_m() const { return centre_depth_m_; }
+  // Change of the centre line's depth per image row downward (metres per pixel).
+  double depth_slope_m_per_px() const { return slope_m_per_px_; }
+
+ private:
+  double side_offset_m(core::Keypoint k) const;  // z offset of a left/right trunk joint
+  std::optional<double> leg_depth_m(core::Keypoint k, const cv::Point2d& pixel) const;
+
+  const PoseOptions& options_;
+  const stereo::DepthLookup& depth_;
+  TrunkInputs trunk_;
+  std::optional<double> centre_depth_m_;
+  double centre_row_px_ = 0;  // the image row centre_depth_m_ belongs to
+  double slope_m_per_px_ = 0;
+};
+
+}  // namespace smc::pose

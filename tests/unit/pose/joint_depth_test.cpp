@@ -1,0 +1,115 @@
+// Depth of the joints from their body parts (pose/joint_depth.h) on hand-made disparity maps.
+#include "pose/joint_depth.h"
+
+#include <gtest/gtest.h>
+
+#include "stereo/matcher.h"
+#include "unit/stereo/test_rig.h"
+
+namespace smc::pose {
+namespace {
+
+using core::Keypoint;
+
+class JointDepthTest : public ::testing::Test {
+ protected:
+  JointDepthTest() {
+    mask_(cv::Rect(150, 60, 21, 60)).setTo(255);  // the torso, rows 60..119
+    disparity16_(cv::Rect(150, 60, 21, 60)).setTo(to_fixed(kTorsoPx));
+    // Fattened edges carry the background's disparity.
+    disparity16_(cv::Rect(150, 60, 3, 60)).setTo(to_fixed(2.0));
+    disparity16_(cv::Rect(168, 60, 3, 60)).setTo(to_fixed(2.0));
+    trunk_.neck = cv::Point2d(160, 60);
+    trunk_.waist = cv::Point2d(160, 119);
+    trunk_.com = trunk_.waist;
+    trunk_.height_px = 120;
+    trunk_.person_disparity_px = 6.0;
+  }
+  static short to_fixed(double px) { return static_cast<short>(px * stereo::kDisparityScale); }
+  double torso_depth_m() const { return geometry_.depth_at_disparity(kTorsoPx); }
+
+  static constexpr double kTorsoPx = 8.5;
+  stereo::RectifiedGeometry geometry_ = stereo::compute_rectified_geometry(stereo::testing::make_test_calibration());
+  cv::Mat disparity16_ = cv::Mat(240, 320, CV_16SC1, cv::Scalar(-16));
+  cv::Mat mask_ = cv::Mat::zeros(240, 320, CV_8UC1);
+  stereo::StereoOptions stereo_options_;
+  PoseOptions options_;
+  TrunkInputs trunk_;
+};
+
+TEST_F(JointDepthTest, TrunkJointsTakeTheTorsoInteriorPlusTheHalfDepth) {
+  const stereo::DepthLookup lookup(disparity16_, geometry_, stereo_options_, mask_);
+  const JointDepth depth(options_, lookup, trunk_);
+  ASSERT_TRUE(depth.centre_depth_m());
+  EXPECT_NEAR(*depth.centre_depth_m(), torso_depth_m() + options_.trunk_half_depth_m, 1e-9);
+  EXPECT_NEAR(depth.depth_slope_m_per_px(), 0.0, 1e-12);  // a flat torso
+  // The head's own pixel (background) does not matter: it lies on the trunk's line, on its own ray.
+  const std::optional<cv::Point3d> head = depth.point_of(Keypoint::kHead, {160, 40});
+  ASSERT_TRUE(head);
+  EXPECT_NEAR(head->z, *depth.centre_depth_m(), 1e-9);
+  EXPECT_LT(cv::norm(geometry_.project(*head) - cv::Point2d(160, 40)), 1e-6);
+  // Standing still (no heading): the hips are not moved toward either side.
+  EXPECT_NEAR(depth.point_of(Keypoint::kHipLeft, {155, 119})->z, depth.point_of(Keypoint::kHipRight, {165, 119})->z,
+              1e-9);
+  EXPECT_FALSE(depth.point_of(Keypoint::kHandLeft, {140, 110}).has_value());  // hands keep their own look-up
+}
+
+TEST_F(JointDepthTest, SideViewUsesTheHalfWidthAndMovesTheHipsApart) {
+  trunk_.direction = core::Direction::kLeftToRight;
+  trunk_.heading_xz = cv::Point2d(1.0, 0.0);  // walking toward image right
+  const stereo::DepthLookup lookup(disparity16_, geometry_, stereo_options_, mask_);
+  const JointDepth depth(options_, lookup, trunk_);
+  ASSERT_TRUE(depth.centre_depth_m());
+  EXPECT_NEAR(*depth.centre_depth_m(), torso_depth_m() + options_.trunk_half_width_m, 1e-9);
+  const double left_z = depth.point_of(Keypoint::kHipLeft, {160, 119})->z;
+  const double right_z = depth.point_of(Keypoint::kHipRight, {160, 119})->z;
+  // Walking to the image right, the person's left side faces away from the camera.
+  const double height_m = trunk_.height_px * *depth.centre_depth_m() / geometry_.focal_px;
+  EXPECT_NEAR(left_z - right_z, 2.0 * options_.hip_half_width_ratio * height_m, 1e-9);
+}
+
+TEST_F(JointDepthTest, ATiltedTorsoSlopesTheTrunkJoints) {
+  disparity16_(cv::Rect(153, 60, 15, 30)).setTo(to_fixed(9.0));  // upper half nearer: leaning toward the camera
+  const stereo::DepthLookup lookup(disparity16_, geometry_, stereo_options_, mask_);
+  const JointDepth depth(options_, lookup, trunk_);
+  EXPECT_GT(depth.depth_slope_m_per_px(), 0.0);
+  EXPECT_LT(depth.point_of(Keypoint::kHead, {160, 40})->z, depth.point_of(Keypoint::kWaist, {160, 119})->z);
+  PoseOptions flat = options_;
+  flat.max_trunk_tilt_deg = 0.0;
+  EXPECT_DOUBLE_EQ(JointDepth(flat, lookup, trunk_).depth_slope_m_per_px(), 0.0);
+  TrunkInputs side_view = trunk_;
+  side_view.heading_xz = cv::Point2d(1.0, 0.0);  // from the side the slope is not used
+  EXPECT_DOUBLE_EQ(JointDepth(options_, lookup, side_view).depth_slope_m_per_px(), 0.0);
+}
+
+TEST_F(JointDepthTest, FeetTakeTheirShinNotTheFloor) {
+  mask_(cv::Rect(150, 120, 6, 60)).setTo(255);  // the legs, rows 120..179
+  mask_(cv::Rect(165, 120, 6, 60)).setTo(255);
+  disparity16_(cv::Rect(150, 120, 6, 60)).setTo(to_fixed(9.0));  // the image-left leg nearer
+  disparity16_(cv::Rect(165, 120, 6, 60)).setTo(to_fixed(8.0));
+  disparity16_(cv::Rect(140, 177, 40, 3)).setTo(to_fixed(12.0));  // the floor under the soles
+  trunk_.heading_xz = cv::Point2d(0.0, -1.0);                     // walking toward the camera
+  const stereo::DepthLookup lookup(disparity16_, geometry_, stereo_options_, mask_);
+  const JointDepth depth(options_, lookup, trunk_);
+  const std::optional<cv::Point3d> near_foot = depth.point_of(Keypoint::kFootLeft, {153, 179});
+  const std::optional<cv::Point3d> far_foot = depth.point_of(Keypoint::kFootRight, {168, 179});
+  ASSERT_TRUE(near_foot && far_foot);
+  const double shin_m = geometry_.depth_at_disparity(9.0);
+  const double height_m = trunk_.height_px * shin_m / geometry_.focal_px;
+  // Interquartile mean of the band: the 3 floor rows of 15 are trimmed away.
+  EXPECT_NEAR(near_foot->z, shin_m + options_.joint_depth_offset_m - options_.foot_forward_ratio * height_m, 1e-9);
+  EXPECT_GT(far_foot->z, near_foot->z + 0.2);
+}
+
+TEST(JointDepthOptionsTest, OutOfRangeTunablesAreNamed) {
+  PoseOptions options;
+  options.trunk_half_width_m = -0.1;
+  options.torso_inner_fraction = 0.0;
+  const std::vector<std::string> errors = options.validate();
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_NE(errors[0].find("torso_inner_fraction"), std::string::npos);
+  EXPECT_NE(errors[1].find("trunk_half_width_m"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace smc::pose
