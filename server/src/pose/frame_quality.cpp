@@ -152,28 +152,25 @@ void FrameQuality::choose_level(core::Skeleton& skeleton, const segment::Silhoue
   // too (measured: detection fell by 2-5 % in tour, turn, walk-away). An explicit level is what was asked for.
   if (options_.model_level != 0 || skeleton.model_level <= kReportLevel3) return;
   if (!(quality < options_.min_frame_quality)) return;
-  const int level = kReportLevel3;
-  // Level 3 needs its lower bone end (report 3.4): the lower body's centre column at the lowest row.
-  const std::span<const Keypoint> kept = core::keypoints_of_level(level);
+  const std::span<const Keypoint> kept = core::keypoints_of_level(kReportLevel3);
   for (int i = 0; i < core::kKeypointCount; ++i) {
     const auto k = static_cast<Keypoint>(i);
     if (std::find(kept.begin(), kept.end(), k) == kept.end()) skeleton[k].found = false;
   }
-  if (level == kReportLevel3) {
-    const BodyRegions regions = body_regions(person.mask, person.bbox & cv::Rect(cv::Point(), person.mask.size()));
-    core::KeypointEstimate& end = skeleton[Keypoint::kLowerEnd];
-    const core::KeypointEstimate& waist = skeleton[Keypoint::kWaist];
-    end = core::KeypointEstimate{};
-    end.found = true;
-    end.pixel = {regions.lower.area_px > 0 ? regions.lower.centroid.x : waist.pixel.x,
-                 static_cast<double>(person.bbox.y + person.bbox.height - 1)};
-    if (person.disparity_px > 0) {
-      end.position_m = geometry_.reproject(end.pixel, person.disparity_px);
-      end.depth = core::DepthSource::kBodyDepth;
-    }
-    end.confidence = waist.confidence * quality;
+  // Level 3 needs its lower bone end (report 3.4): the lower body's centre column at the lowest row.
+  const BodyRegions regions = body_regions(person.mask, person.bbox & cv::Rect(cv::Point(), person.mask.size()));
+  core::KeypointEstimate& end = skeleton[Keypoint::kLowerEnd];
+  const core::KeypointEstimate& waist = skeleton[Keypoint::kWaist];
+  end = core::KeypointEstimate{};
+  end.found = true;
+  end.pixel = {regions.lower.area_px > 0 ? regions.lower.centroid.x : waist.pixel.x,
+               static_cast<double>(person.bbox.y + person.bbox.height - 1)};
+  if (person.disparity_px > 0) {
+    end.position_m = geometry_.reproject(end.pixel, person.disparity_px);
+    end.depth = core::DepthSource::kBodyDepth;
   }
-  skeleton.model_level = level;
+  end.confidence = waist.confidence * quality;
+  skeleton.model_level = kReportLevel3;
 }
 
 FrameMeasures FrameQuality::apply(core::Skeleton& skeleton, const segment::Silhouette& person,
@@ -188,7 +185,11 @@ FrameMeasures FrameQuality::apply(core::Skeleton& skeleton, const segment::Silho
   push_bounded(areas_, person.area_px, kAreaHistoryFrames);
   const double box_area = static_cast<double>(person.bbox.area());
   if (box_area > 0) m.compactness = std::min(1.0, person.area_px / box_area / options_.full_fill_ratio);
-  const double density = disparity_density(disparity16, person.mask, min_valid16_);
+  // Only the silhouette's box holds mask pixels: the rest of the frame need not be read.
+  const cv::Rect box = person.bbox & cv::Rect(cv::Point(), person.mask.size());
+  const double density = disparity16.size() == person.mask.size()
+                             ? disparity_density(disparity16(box), person.mask(box), min_valid16_)
+                             : core::kNaN;
   if (std::isfinite(density)) m.disparity = std::min(1.0, density / options_.full_disparity_density);
 
   double innovation_sum = 0;
