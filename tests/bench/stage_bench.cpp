@@ -128,14 +128,31 @@ void BM_StereoRegion(benchmark::State& state) {
 }
 BENCHMARK(BM_StereoRegion)->Unit(benchmark::kMicrosecond);
 
+// The frame's double difference, which the region planner and the segmentation share.
+void BM_FrameDifference(benchmark::State& state) {
+  const SingleThread single;
+  const Rectified pairs(recording());
+  segment::DoubleFrameDifference motion(pipeline::Config{}.segment.difference_threshold);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    motion.push(pairs.left[i++ % pairs.left.size()]);
+    benchmark::DoNotOptimize(motion.motion().data);
+  }
+}
+BENCHMARK(BM_FrameDifference)->Unit(benchmark::kMicrosecond);
+
 void BM_PlanRegions(benchmark::State& state) {
   const SingleThread single;
   const Rectified pairs(recording());
   const pipeline::Config config;
   pipeline::StereoRegionPlanner planner(config.segment, config.stereo);
+  segment::DoubleFrameDifference motion(config.segment.difference_threshold);
   std::size_t i = 0;
   for (auto _ : state) {
-    const std::vector<cv::Rect>& regions = planner.plan(pairs.left[i++ % pairs.left.size()], cv::Rect());
+    state.PauseTiming();  // the motion is BM_FrameDifference's; the planner only reads it
+    motion.push(pairs.left[i++ % pairs.left.size()]);
+    state.ResumeTiming();
+    const std::vector<cv::Rect>& regions = planner.plan(motion, pairs.left.front().size(), cv::Rect());
     benchmark::DoNotOptimize(regions.data());
   }
 }

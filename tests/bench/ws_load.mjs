@@ -5,7 +5,7 @@
 // server (capture to the write completing) and by the reading clients (capture to receive, same machine clock).
 //
 // Usage: node tests/bench/ws_load.mjs [--binary build/server/stereomocap] [--source SPEC] [--clients 50]
-//                                     [--stalled 10] [--seconds 8] [--channel overlay] [--preview-fps 10]
+//                                     [--stalled 10] [--seconds 8] [--channel overlay|none] [--preview-fps 10]
 //                                     [--process-size WxH]
 // The npm packages come from tests/e2e/node (run `npm ci` there first). Only loopback addresses are used.
 import { spawn, spawnSync } from 'node:child_process';
@@ -100,7 +100,9 @@ function connect(port, stalled) {
       if (isBinary) { client.previews += 1; return; }
       const message = JSON.parse(data.toString());
       if (message.type === 'hello') {
-        socket.send(JSON.stringify({ type: 'subscribe', channels: [channel], max_fps: previewFps }));
+        // --channel none: frames only, so that the previews' bytes do not queue ahead of the frame messages.
+        const channels = channel === 'none' ? [] : [channel];
+        socket.send(JSON.stringify({ type: 'subscribe', channels, max_fps: previewFps }));
         if (stalled) socket._socket.pause();  // never reads again: the server's queue for it fills
         resolve(client);
       } else if (message.type === 'frame' && client.recording) {

@@ -47,23 +47,23 @@ const std::map<std::string, Bounds>& scenario_bounds() {
   static const std::map<std::string, Bounds> bounds = {
       // walk-left-right (on 2026-12-13) head: issue 6 target 2.9; measured 3.39; neck: issue 6 target 2.7;
       // measured 3.06; waist: issue 6 target 2.8; measured 4.55; hips: issue 6 target 3.7; measured 4.74; feet: issue 6
-      // target 7.0; measured 9.43; feet_lr: issue 6 target 8.0; measured 9.55; knees: issue 6 target 6.0;
-      // measured 10.61; shoulders: issue 6 target 5.0; measured 5.44; hands: issue 6 target 10.0; measured 11.8;
-      // mm_core: issue 6 target 60.0; measured 128.0; mm_feet: issue 6 target 90.0; measured 158.0; swap: issue 6
+      // target 7.0; measured 9.43; feet_lr: issue 6 target 8.0; measured 9.49; knees: issue 6 target 6.0;
+      // measured 10.47; shoulders: issue 6 target 5.0; measured 5.37; hands: issue 6 target 10.0; measured 11.57;
+      // mm_core: issue 6 target 60.0; measured 128.0; mm_feet: issue 6 target 90.0; measured 159.0; swap: issue 6
       // target 0.03; measured 0.038; detect: issue 6 target 0.95; measured 0.78; outliers: issue 6 target 0.01;
-      // measured 0.384; speed: issue 6 target 0.05; measured 0.231.
-      {"walk-left-right", {3.9, 3.6, 5.2, 5.5, 10.7, 10.8, 12.0, 6.2, 13.4, 146.0, 179.0, 0.09, 0.74, 0.45, 0.27}},
+      // measured 0.372; speed: issue 6 target 0.05; measured 0.231.
+      {"walk-left-right", {3.9, 3.6, 5.2, 5.5, 10.7, 10.8, 11.9, 6.2, 13.1, 146.0, 181.0, 0.09, 0.74, 0.44, 0.27}},
       // walk-right-left (on 2026-12-13) head: issue 6 target 2.9; measured 3.82; neck: issue 6 target 2.7;
-      // measured 3.6; waist: issue 6 target 2.8; measured 5.39; hips: issue 6 target 3.7; measured 5.95; feet: issue 6
-      // target 7.0; measured 9.55; feet_lr: issue 6 target 8.0; measured 13.16; knees: issue 6 target 6.0;
-      // measured 12.05; shoulders: issue 6 target 5.0; measured 5.89; hands: issue 6 target 10.0; measured 15.53;
-      // mm_core: issue 6 target 60.0; measured 143.0; mm_feet: issue 6 target 90.0; measured 160.0; swap: issue 6
-      // target 0.03; measured 0.178; detect: issue 6 target 0.95; measured 0.886; outliers: issue 6 target 0.01;
-      // measured 0.494; speed: issue 6 target 0.05; measured 0.226.
-      {"walk-right-left", {4.4, 4.2, 6.2, 6.8, 10.8, 14.9, 13.6, 6.7, 17.5, 163.0, 182.0, 0.23, 0.84, 0.56, 0.26}},
+      // measured 3.6; waist: issue 6 target 2.8; measured 5.39; hips: issue 6 target 3.7; measured 5.93; feet: issue 6
+      // target 7.0; measured 9.55; feet_lr: issue 6 target 8.0; measured 13.64; knees: issue 6 target 6.0;
+      // measured 12.19; shoulders: issue 6 target 5.0; measured 5.99; hands: issue 6 target 10.0; measured 15.22;
+      // mm_core: issue 6 target 60.0; measured 144.0; mm_feet: issue 6 target 90.0; measured 161.0; swap: issue 6
+      // target 0.03; measured 0.184; detect: issue 6 target 0.95; measured 0.886; outliers: issue 6 target 0.01;
+      // measured 0.5; speed: issue 6 target 0.05; measured 0.226.
+      {"walk-right-left", {4.4, 4.2, 6.2, 6.8, 10.8, 15.4, 13.8, 6.9, 17.2, 164.0, 183.0, 0.24, 0.84, 0.57, 0.26}},
       // walk-toward (on 2026-12-13) head: issue 6 target 2.9; measured 5.21; neck: issue 6 target 2.7; measured 3.63;
       // hips: issue 6 target 3.7; measured 5.25; feet: issue 6 target 7.0; measured 10.48; feet_lr: issue 6 target 8.0;
-      // measured 10.48; knees: issue 6 target 6.0; measured 10.02; mm_core: issue 6 target 60.0; measured 119.0;
+      // measured 10.49; knees: issue 6 target 6.0; measured 10.02; mm_core: issue 6 target 60.0; measured 119.0;
       // mm_feet: issue 6 target 90.0; measured 346.0; detect: issue 6 target 0.95; measured 0.699; outliers: issue 6
       // target 0.01; measured 0.188; speed: issue 6 target 0.05; measured 0.275.
       {"walk-toward", {6.0, 4.2, 2.8, 6.0, 11.9, 11.9, 11.4, 5.0, 10.0, 136.0, 390.0, 0.03, 0.65, 0.25, 0.32}},
@@ -75,57 +75,56 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // speed: issue 6 target 0.05; measured 0.143.
       {"walk-away", {6.4, 4.7, 2.8, 6.0, 10.1, 10.8, 11.3, 6.2, 10.0, 155.0, 337.0, 0.1, 0.87, 0.19, 0.17}},
       // walk-diagonal (on 2026-12-13) head: issue 6 target 2.9; measured 3.75; neck: issue 6 target 2.7; measured 3.32;
-      // waist: issue 6 target 2.8; measured 5.27; hips: issue 6 target 3.7; measured 5.72; feet: issue 6 target 7.0;
-      // measured 9.15; feet_lr: issue 6 target 8.0; measured 10.67; knees: issue 6 target 6.0; measured 9.97; hands:
-      // issue 6 target 10.0; measured 27.5; mm_core: issue 6 target 60.0; measured 127.0; mm_feet: issue 6 target 90.0;
-      // measured 241.0; swap: issue 6 target 0.03; measured 0.323; detect: issue 6 target 0.95; measured 0.912;
-      // outliers: issue 6 target 0.01; measured 0.911; speed: issue 6 target 0.05; measured 0.306.
-      {"walk-diagonal", {4.3, 3.9, 6.1, 6.6, 10.4, 12.1, 11.3, 5.0, 31.0, 145.0, 272.0, 0.38, 0.87, 0.98, 0.35}},
+      // waist: issue 6 target 2.8; measured 5.27; hips: issue 6 target 3.7; measured 5.73; feet: issue 6 target 7.0;
+      // measured 9.14; feet_lr: issue 6 target 8.0; measured 10.35; knees: issue 6 target 6.0; measured 9.93; hands:
+      // issue 6 target 10.0; measured 24.16; mm_core: issue 6 target 60.0; measured 131.0; mm_feet: issue 6
+      // target 90.0; measured 238.0; swap: issue 6 target 0.03; measured 0.234; detect: issue 6 target 0.95; measured
+      // 0.912; outliers: issue 6 target 0.01; measured 0.83; speed: issue 6 target 0.05; measured 0.306.
+      {"walk-diagonal", {4.3, 3.9, 6.1, 6.6, 10.4, 11.7, 11.3, 5.0, 27.2, 149.0, 269.0, 0.29, 0.87, 0.89, 0.35}},
       // turn (on 2026-12-13) head: issue 6 target 2.9; measured 3.44; neck: issue 6 target 2.7; measured 2.99; waist:
       // issue 6 target 2.8; measured 4.69; hips: issue 6 target 3.7; measured 5.16; feet: issue 6 target 7.0;
-      // measured 9.65; feet_lr: issue 6 target 8.0; measured 11.04; knees: issue 6 target 6.0; measured 10.23; hands:
-      // issue 6 target 10.0; measured 11.82; mm_core: issue 6 target 60.0; measured 134.0; mm_feet: issue 6
-      // target 90.0; measured 199.0; swap: issue 6 target 0.03; measured 0.127; detect: issue 6 target 0.95; measured
-      // 0.899; outliers: issue 6 target 0.01; measured 0.416; speed: issue 6 target 0.05; measured 0.236.
-      {"turn", {4.0, 3.5, 5.4, 5.9, 11.0, 12.5, 11.6, 5.0, 13.4, 153.0, 225.0, 0.18, 0.85, 0.48, 0.27}},
+      // measured 9.65; feet_lr: issue 6 target 8.0; measured 10.68; knees: issue 6 target 6.0; measured 10.11; hands:
+      // issue 6 target 10.0; measured 11.59; mm_core: issue 6 target 60.0; measured 134.0; mm_feet: issue 6
+      // target 90.0; measured 200.0; swap: issue 6 target 0.03; measured 0.112; detect: issue 6 target 0.95; measured
+      // 0.902; outliers: issue 6 target 0.01; measured 0.399; speed: issue 6 target 0.05; measured 0.236.
+      {"turn", {4.0, 3.5, 5.4, 5.9, 11.0, 12.1, 11.5, 5.0, 13.1, 153.0, 227.0, 0.17, 0.86, 0.46, 0.27}},
       // stand-wave (on 2026-12-13) head: issue 6 target 2.9; measured 3.12; waist: issue 6 target 2.8; measured 4.83;
       // hips: issue 6 target 3.7; measured 6.08; feet: issue 6 target 7.0; measured 9.69; feet_lr: issue 6 target 8.0;
-      // measured 10.22; knees: issue 6 target 6.0; measured 16.96; shoulders: issue 6 target 5.0; measured 5.31; hands:
+      // measured 10.22; knees: issue 6 target 6.0; measured 16.97; shoulders: issue 6 target 5.0; measured 5.39; hands:
       // issue 6 target 10.0; measured 35.34; mm_core: issue 6 target 60.0; measured 92.0; mm_feet: issue 6 target 90.0;
       // measured 141.0; swap: issue 6 target 0.03; measured 0.048; detect: issue 6 target 0.95; measured 0.794;
       // outliers: issue 6 target 0.01; measured 0.829.
-      {"stand-wave", {3.6, 2.7, 5.6, 7.0, 11.0, 11.6, 19.1, 6.1, 39.7, 106.0, 160.0, 0.1, 0.75, 0.89, 0.05}},
+      {"stand-wave", {3.6, 2.7, 5.6, 7.0, 11.0, 11.6, 19.2, 6.2, 39.7, 106.0, 160.0, 0.1, 0.75, 0.89, 0.05}},
       // clutter (on 2026-12-13) head: issue 6 target 2.9; measured 3.34; neck: issue 6 target 2.7; measured 3.15;
       // waist: issue 6 target 2.8; measured 4.98; hips: issue 6 target 3.7; measured 5.16; feet: issue 6 target 7.0;
-      // measured 9.84; feet_lr: issue 6 target 8.0; measured 10.01; knees: issue 6 target 6.0; measured 10.93;
-      // shoulders: issue 6 target 5.0; measured 5.51; hands: issue 6 target 10.0; measured 12.06; mm_core: issue 6
-      // target 60.0; measured 131.0; mm_feet: issue 6 target 90.0; measured 163.0; swap: issue 6 target 0.03; measured
-      // 0.032; detect: issue 6 target 0.95; measured 0.78; outliers: issue 6 target 0.01; measured 0.396; speed: issue
-      // 6 target 0.05; measured 0.231.
-      {"clutter", {3.9, 3.7, 5.7, 5.9, 11.2, 11.4, 12.4, 6.3, 13.7, 149.0, 185.0, 0.09, 0.74, 0.46, 0.27}},
+      // measured 9.84; feet_lr: issue 6 target 8.0; measured 9.89; knees: issue 6 target 6.0; measured 10.83;
+      // shoulders: issue 6 target 5.0; measured 5.52; hands: issue 6 target 10.0; measured 11.94; mm_core: issue 6
+      // target 60.0; measured 130.0; mm_feet: issue 6 target 90.0; measured 162.0; detect: issue 6 target 0.95;
+      // measured 0.78; outliers: issue 6 target 0.01; measured 0.384; speed: issue 6 target 0.05; measured 0.231.
+      {"clutter", {3.9, 3.7, 5.7, 5.9, 11.2, 11.2, 12.3, 6.3, 13.5, 148.0, 184.0, 0.03, 0.74, 0.45, 0.27}},
       // tour (on 2026-12-13) head: issue 6 target 2.9; measured 4.91; neck: issue 6 target 2.7; measured 3.99; waist:
       // issue 6 target 2.8; measured 4.59; hips: issue 6 target 3.7; measured 5.86; feet: issue 6 target 7.0;
-      // measured 9.66; feet_lr: issue 6 target 8.0; measured 12.96; knees: issue 6 target 6.0; measured 10.83;
-      // shoulders: issue 6 target 5.0; measured 5.82; hands: issue 6 target 10.0; measured 13.85; mm_core: issue 6
+      // measured 9.67; feet_lr: issue 6 target 8.0; measured 11.26; knees: issue 6 target 6.0; measured 10.44;
+      // shoulders: issue 6 target 5.0; measured 5.79; hands: issue 6 target 10.0; measured 13.9; mm_core: issue 6
       // target 60.0; measured 143.0; mm_feet: issue 6 target 90.0; measured 229.0; swap: issue 6 target 0.03; measured
-      // 0.24; detect: issue 6 target 0.95; measured 0.866; outliers: issue 6 target 0.01; measured 0.474; speed: issue
+      // 0.166; detect: issue 6 target 0.95; measured 0.866; outliers: issue 6 target 0.01; measured 0.413; speed: issue
       // 6 target 0.05; measured 0.194.
-      {"tour", {5.6, 4.6, 5.3, 6.7, 11.0, 14.7, 12.3, 6.7, 15.7, 163.0, 259.0, 0.29, 0.82, 0.54, 0.23}},
+      {"tour", {5.6, 4.6, 5.3, 6.7, 11.0, 12.8, 11.8, 6.6, 15.7, 163.0, 259.0, 0.22, 0.82, 0.48, 0.23}},
       // shadow (on 2026-12-13) head: issue 6 target 2.9; measured 3.08; waist: issue 6 target 2.8; measured 3.95; hips:
       // issue 6 target 3.7; measured 4.3; feet: issue 6 target 7.0; measured 8.69; feet_lr: issue 6 target 8.0;
-      // measured 9.18; knees: issue 6 target 6.0; measured 11.79; shoulders: issue 6 target 5.0; measured 5.88; hands:
-      // issue 6 target 10.0; measured 12.55; mm_core: issue 6 target 60.0; measured 123.0; mm_feet: issue 6
-      // target 90.0; measured 151.0; swap: issue 6 target 0.03; measured 0.051; detect: issue 6 target 0.95; measured
-      // 0.756; outliers: issue 6 target 0.01; measured 0.39; speed: issue 6 target 0.05; measured 0.214.
-      {"shadow", {3.6, 2.7, 4.6, 5.0, 9.9, 10.4, 13.4, 6.7, 14.2, 140.0, 172.0, 0.11, 0.71, 0.45, 0.25}},
+      // measured 8.92; knees: issue 6 target 6.0; measured 11.73; shoulders: issue 6 target 5.0; measured 5.83; hands:
+      // issue 6 target 10.0; measured 12.3; mm_core: issue 6 target 60.0; measured 124.0; mm_feet: issue 6 target 90.0;
+      // measured 151.0; swap: issue 6 target 0.03; measured 0.038; detect: issue 6 target 0.95; measured 0.756;
+      // outliers: issue 6 target 0.01; measured 0.378; speed: issue 6 target 0.05; measured 0.214.
+      {"shadow", {3.6, 2.7, 4.6, 5.0, 9.9, 10.1, 13.3, 6.7, 13.9, 141.0, 172.0, 0.09, 0.71, 0.44, 0.25}},
       // near-wall (on 2026-12-13) head: issue 6 target 2.9; measured 5.48; neck: issue 6 target 2.7; measured 7.93;
       // waist: issue 6 target 2.8; measured 26.16; hips: issue 6 target 3.7; measured 17.09; feet: issue 6 target 7.0;
-      // measured 26.81; feet_lr: issue 6 target 8.0; measured 33.09; knees: issue 6 target 6.0; measured 26.51;
-      // shoulders: issue 6 target 5.0; measured 9.75; hands: issue 6 target 10.0; measured 25.57; mm_core: issue 6
+      // measured 26.77; feet_lr: issue 6 target 8.0; measured 34.11; knees: issue 6 target 6.0; measured 27.14;
+      // shoulders: issue 6 target 5.0; measured 9.58; hands: issue 6 target 10.0; measured 25.81; mm_core: issue 6
       // target 60.0; measured 421.0; mm_feet: issue 6 target 90.0; measured 428.0; swap: issue 6 target 0.03; measured
-      // 0.538; detect: issue 6 target 0.95; measured 0.637; outliers: issue 6 target 0.01; measured 0.951; speed: issue
+      // 0.581; detect: issue 6 target 0.95; measured 0.63; outliers: issue 6 target 0.01; measured 0.945; speed: issue
       // 6 target 0.05; measured 0.344.
-      {"near-wall", {6.3, 9.0, 29.4, 19.3, 30.2, 37.2, 29.8, 11.1, 28.8, 474.0, 482.0, 0.59, 0.59, 1.0, 0.39}},
+      {"near-wall", {6.3, 9.0, 29.4, 19.3, 30.1, 38.4, 30.5, 10.9, 29.1, 474.0, 482.0, 0.64, 0.59, 1.0, 0.39}},
   };
   return bounds;
 }

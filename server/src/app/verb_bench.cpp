@@ -75,11 +75,12 @@ double resident_mb() {
 }
 
 struct StageSamples {
-  std::vector<double> decode, rectify, regions, stereo, segment, pose, metrics, total, stereo_fraction;
+  std::vector<double> decode, rectify, motion, regions, stereo, segment, pose, metrics, total, stereo_fraction;
 
   void add(const pipeline::StageTimes& t, double decode_ms, double total_ms) {
     decode.push_back(decode_ms + t.grey_ms);
     rectify.push_back(t.rectify_ms);
+    motion.push_back(t.motion_ms);
     regions.push_back(t.regions_ms);
     stereo.push_back(t.stereo_ms);
     segment.push_back(t.segment_ms);
@@ -89,9 +90,9 @@ struct StageSamples {
     stereo_fraction.push_back(t.stereo_fraction);
   }
   nlohmann::ordered_json medians() const {
-    return {{"decode", median(decode)},   {"rectify", median(rectify)}, {"regions", median(regions)},
-            {"stereo", median(stereo)},   {"segment", median(segment)}, {"pose", median(pose)},
-            {"metrics", median(metrics)}, {"total", median(total)}};
+    return {{"decode", median(decode)},   {"rectify", median(rectify)}, {"motion", median(motion)},
+            {"regions", median(regions)}, {"stereo", median(stereo)},   {"segment", median(segment)},
+            {"pose", median(pose)},       {"metrics", median(metrics)}, {"total", median(total)}};
   }
 };
 

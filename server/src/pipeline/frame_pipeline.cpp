@@ -63,6 +63,7 @@ FramePipeline::FramePipeline(const Config& config, const stereo::StereoCalibrati
       camera_size_(calibration.image_size),
       rectifier_(calibration, processing_size(config_, calibration.image_size)),
       matcher_(config_.stereo),
+      motion_(config_.segment.difference_threshold),
       segmenter_(config_.segment, config_.stereo, rectifier_.geometry()),
       pose_(config_.pose),
       direction_(config_.direction),
@@ -71,6 +72,7 @@ FramePipeline::FramePipeline(const Config& config, const stereo::StereoCalibrati
       regions_(config_.segment, config_.stereo) {}
 
 void FramePipeline::reset() {
+  motion_.reset();
   segmenter_.reset();
   regions_.reset();
   direction_.reset();
@@ -111,21 +113,25 @@ core::FrameResult FramePipeline::process(const core::StereoFrame& frame) {
   start = Clock::now();
   rectifier_.rectify_left(left, artifacts_.left_grey);
   times_.rectify_ms = elapsed_ms(start);
+  start = Clock::now();
+  motion_.push(artifacts_.left_grey);
+  times_.motion_ms = elapsed_ms(start);
 
   const bool regions = config_.stereo.region_of_interest && matcher_.supports_regions() && !full_disparity_requested_;
   full_disparity_requested_ = false;
   times_.regions_ms = 0;
   if (regions) {
     start = Clock::now();
-    const std::vector<cv::Rect>& planned =
-        regions_.plan(artifacts_.left_grey, segmenter_.floor_region_due(artifacts_.left_grey.size()));
+    const cv::Size size = artifacts_.left_grey.size();
+    const std::vector<cv::Rect>& planned = regions_.plan(motion_, size, segmenter_.floor_region_due(size));
     times_.regions_ms = elapsed_ms(start);
     match_regions(right, planned);
   } else {
     match_full_frame(right);
   }
   start = Clock::now();
-  const segment::SegmentationResult& segmentation = segmenter_.segment(artifacts_.left_grey, artifacts_.disparity16);
+  const segment::SegmentationResult& segmentation =
+      segmenter_.segment(artifacts_.left_grey, motion_, artifacts_.disparity16);
   artifacts_.segmentation = &segmentation;
   if (regions) regions_.observe(segmentation);
   times_.segment_ms = elapsed_ms(start);
@@ -185,7 +191,8 @@ void FramePipeline::match_regions(const cv::Mat& right, const std::vector<cv::Re
 core::PersonResult FramePipeline::process_person(const segment::Silhouette& silhouette, double time_s,
                                                  core::DepthLookupStats& depth_stats) {
   auto start = Clock::now();
-  stereo::DepthLookup depth(artifacts_.disparity16, rectifier_.geometry(), config_.stereo, silhouette.mask);
+  stereo::DepthLookup depth(artifacts_.disparity16, rectifier_.geometry(), config_.stereo, silhouette.mask,
+                            &depth_scratch_);
   core::PersonResult person;
   // Left/right assignment uses the direction known so far; this frame's centre of mass then updates it.
   person.skeleton = pose_.estimate(silhouette, depth, direction_.current(), &sides_);

@@ -32,9 +32,12 @@ struct StageTimes {
   double segment_ms = 0;
   double pose_ms = 0;
   double metrics_ms = 0;
-  double regions_ms = 0;         // planning where stereo is needed (its own double difference)
+  double regions_ms = 0;         // planning where stereo is needed
+  double motion_ms = 0;          // the double frame difference (read by the planner and the segmentation)
   double stereo_fraction = 1.0;  // matched pixels / image pixels (the crops StereoBM ran on)
-  double total_ms() const { return grey_ms + rectify_ms + regions_ms + stereo_ms + segment_ms + pose_ms + metrics_ms; }
+  double total_ms() const {
+    return grey_ms + rectify_ms + motion_ms + regions_ms + stereo_ms + segment_ms + pose_ms + metrics_ms;
+  }
 };
 
 // The intermediate images of the last frame, for previews and debugging. Valid until the next process().
@@ -75,6 +78,7 @@ class FramePipeline {
   cv::Size camera_size_;  // the calibration's; results are reported in its rectified pixels
   stereo::Rectifier rectifier_;
   stereo::Matcher matcher_;
+  segment::DoubleFrameDifference motion_;  // once per frame, before stereo: the planner and the segmenter read it
   segment::Segmenter segmenter_;
   pose::PoseEstimator pose_;
   pose::DirectionClassifier direction_;
@@ -84,7 +88,8 @@ class FramePipeline {
   metrics::MetricsTracker metrics_;
   StereoRegionPlanner regions_;
   bool full_disparity_requested_ = false;
-  std::vector<cv::Rect> written_;  // where disparity16 holds disparities of an earlier frame
+  std::vector<cv::Rect> written_;     // where disparity16 holds disparities of an earlier frame
+  std::vector<short> depth_scratch_;  // lent to each person's DepthLookup: no allocation per joint
   cv::Mat left_input_grey_, right_input_grey_, left_resized_, right_resized_;  // conversion buffers
   FrameArtifacts artifacts_;
   StageTimes times_;

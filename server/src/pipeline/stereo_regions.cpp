@@ -19,11 +19,9 @@ StereoRegionPlanner::StereoRegionPlanner(const segment::SegmentOptions& segment_
                                          const stereo::StereoOptions& stereo_options)
     : options_(segment_options),
       search_window_(stereo_options.roi_search_window),
-      margin_px_(stereo_options.roi_margin_px),
-      difference_(segment_options.difference_threshold) {}
+      margin_px_(stereo_options.roi_margin_px) {}
 
 void StereoRegionPlanner::reset() {
-  difference_.reset();
   remembered_ = cv::Rect();
   frames_since_person_ = 0;
   regions_.clear();
@@ -52,15 +50,13 @@ void StereoRegionPlanner::add(const cv::Rect& region) {
   regions_.push_back(region);
 }
 
-const std::vector<cv::Rect>& StereoRegionPlanner::plan(const cv::Mat& left_grey, const cv::Rect& floor_due) {
+const std::vector<cv::Rect>& StereoRegionPlanner::plan(const segment::DoubleFrameDifference& motion, cv::Size image,
+                                                       const cv::Rect& floor_due) {
   regions_.clear();
-  const cv::Size image = left_grey.size();
-  difference_.push(left_grey);
   cv::Rect window;
-  if (difference_.ready()) {
-    const segment::MaskStats stats =
-        segment::mask_stats(difference_.motion(), cv::Rect(0, 0, image.width, image.height));
-    const double fraction = stats.count / static_cast<double>(left_grey.total());
+  if (motion.ready()) {
+    const segment::MaskStats stats = segment::mask_stats(motion.motion(), cv::Rect(0, 0, image.width, image.height));
+    const double fraction = stats.count / static_cast<double>(image.area());
     // Above max_motion_fraction the segmenter ignores the motion (a global change), so no window is read.
     if (stats.count > 0 && fraction <= options_.max_motion_fraction) window = region_of(stats.bbox, image);
   }

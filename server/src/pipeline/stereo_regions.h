@@ -4,12 +4,12 @@
 // plane is refitted. With stereo.roi_search_window the boxes are grown as the segmenter grows its search window
 // (search_margin times their height, plus kExtraMarginPx), so that every disparity the segmentation reads is the
 // full-frame one and results are identical; the default, tighter regions differ only in disparities far from the
-// person inside that window, which the person's silhouette does not reach. The planner runs its
-// own double difference on the rectified left image, the same computation as the segmenter's, because the
-// motion must be known before stereo. While nobody moves or is remembered the plan is the whole frame: the motion
+// person inside that window, which the person's silhouette does not reach. The motion is the frame's double
+// difference, which the pipeline computes before stereo and the segmenter then reads too. While nobody moves or
+// is remembered the plan is the whole frame: the motion
 // seed of a person who starts moving reads the previous frame's disparity under the motion. Pose and metrics read
 // disparity only under the silhouette, which lies in the search window. Thread-safety: not thread-safe (keeps the
-// previous frames).
+// remembered person).
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -26,10 +26,11 @@ class StereoRegionPlanner {
  public:
   StereoRegionPlanner(const segment::SegmentOptions& segment_options, const stereo::StereoOptions& stereo_options);
 
-  // The regions of this frame (rectified left, CV_8U) that need disparity; floor_due: the floor rows when the
-  // floor is refitted on this frame (Segmenter::floor_region_due), else empty. Overlapping rectangles are merged
-  // when that costs little. Valid until the next call.
-  const std::vector<cv::Rect>& plan(const cv::Mat& left_grey, const cv::Rect& floor_due);
+  // The regions of this frame (of size image) that need disparity; motion: the double difference with this
+  // frame pushed; floor_due: the floor rows this frame's segmentation reads (Segmenter::floor_region_due), else
+  // empty. Overlapping rectangles are merged when that costs little. Valid until the next call.
+  const std::vector<cv::Rect>& plan(const segment::DoubleFrameDifference& motion, cv::Size image,
+                                    const cv::Rect& floor_due);
   // Tells the planner what the segmentation found on the frame just planned (the remembered person).
   void observe(const segment::SegmentationResult& segmentation);
   void reset();
@@ -46,7 +47,6 @@ class StereoRegionPlanner {
   segment::SegmentOptions options_;
   bool search_window_ = false;
   int margin_px_ = 0;
-  segment::DoubleFrameDifference difference_;
   cv::Rect remembered_;  // the last person's box; empty when the segmenter cannot remember anybody
   int frames_since_person_ = 0;
   std::vector<cv::Rect> regions_;

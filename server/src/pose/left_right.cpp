@@ -22,6 +22,25 @@ constexpr double kLateralScaleM = 0.1;     // separation along the left axis tha
 constexpr std::size_t kHeadingFrames = 15;
 constexpr double kMinHeadingTravelM = 0.2;  // standing sways and depth noise move it less
 constexpr double kMaxEvidence = 1.2;        // capped, so that a wrong identity is outvoted within a few frames
+constexpr double kVelocitySmoothing = 0.5;  // weight of the newest frame in each foot's image velocity
+constexpr double kMaxFootStepRatio = 0.25;  // a swinging foot moves less per frame (body heights; ~4 m/s at 30 fps)
+// The heading's chord over kHeadingFrames points where the person walked 7 frames ago; in a turn the stride then
+// leaks into the left axis. The heading is turned on by the smoothed turn rate times this many frames (less
+// than 7: the rate is noisy and itself lags).
+constexpr double kHeadingLagFrames = 4.0;
+constexpr double kTurnRateSmoothing = 0.3;  // weight of the newest frame in the turn rate
+
+// The vote of a pair's floor difference (candidate 0 minus 1, (x, z), depth part stretched) along the left axis.
+SideVote lateral_vote(const cv::Point2d& difference_xz, const cv::Point2d& heading_xz) {
+  const cv::Point2d left_axis(-heading_xz.y, heading_xz.x);
+  const double difference_m = difference_xz.dot(left_axis);
+  SideVote vote;
+  vote.left = difference_m >= 0 ? 0 : 1;
+  vote.strength = std::tanh(std::abs(difference_m) / kLateralScaleM);
+  vote.heading_xz = heading_xz;
+  vote.difference_xz = difference_xz;
+  return vote;
+}
 
 }  // namespace
 
@@ -69,10 +88,8 @@ SideVote side_vote(core::Direction direction, double disparity_difference_px, do
 }
 
 SideVote heading_vote(const std::array<cv::Point3d, 2>& candidates_m, const cv::Point2d& heading_xz) {
-  const cv::Point2d left_axis(-heading_xz.y, heading_xz.x);
-  const auto along = [&](const cv::Point3d& p) { return p.x * left_axis.x + p.z * left_axis.y; };
-  const double difference_m = along(candidates_m[0]) - along(candidates_m[1]);
-  return {difference_m >= 0 ? 0 : 1, std::tanh(std::abs(difference_m) / kLateralScaleM)};
+  const cv::Point3d difference = candidates_m[0] - candidates_m[1];
+  return lateral_vote({difference.x, kShinDepthStretch * difference.z}, heading_xz);
 }
 
 void HeadingTracker::observe(const cv::Point3d& com_m) {
@@ -91,19 +108,41 @@ std::optional<cv::Point2d> HeadingTracker::heading() const {
 void SideKeeper::reset() {
   evidence_ = 0.0;
   last_.reset();
+  last_heading_rad_.reset();
+  turn_rate_ = 0.0;
 }
 
 int SideKeeper::continued_left(const std::array<cv::Point2d, 2>& candidates, double height_px,
                                double& certainty) const {
-  const double straight = cv::norm(candidates[0] - last_->left) + cv::norm(candidates[1] - last_->right);
-  const double swapped = cv::norm(candidates[1] - last_->left) + cv::norm(candidates[0] - last_->right);
+  // Each foot where its own movement takes it: the swinging foot keeps going, the planted one stays.
+  const cv::Point2d left = last_->left + last_->left_velocity;
+  const cv::Point2d right = last_->right + last_->right_velocity;
+  const double straight = cv::norm(candidates[0] - left) + cv::norm(candidates[1] - right);
+  const double swapped = cv::norm(candidates[1] - left) + cv::norm(candidates[0] - right);
   // Feet close together (crossing) match either way: the identity then rests on the votes that follow.
   certainty = std::tanh(std::abs(straight - swapped) / std::max(1.0, kContinuityScaleRatio * height_px));
   return straight <= swapped ? 0 : 1;
 }
 
-int SideKeeper::assign(const std::array<cv::Point2d, 2>& candidates, const SideVote& vote, bool lateral,
+SideVote SideKeeper::turned(const SideVote& vote) {
+  if (vote.heading_xz == cv::Point2d()) {  // not a heading vote: the turn is not followed
+    last_heading_rad_.reset();
+    turn_rate_ = 0.0;
+    return vote;
+  }
+  const double angle_rad = std::atan2(vote.heading_xz.y, vote.heading_xz.x);
+  if (last_heading_rad_) {
+    const double step_rad = std::remainder(angle_rad - *last_heading_rad_, 2.0 * CV_PI);
+    turn_rate_ = kTurnRateSmoothing * step_rad + (1.0 - kTurnRateSmoothing) * turn_rate_;
+  }
+  last_heading_rad_ = angle_rad;
+  const double now_rad = angle_rad + turn_rate_ * kHeadingLagFrames;
+  return lateral_vote(vote.difference_xz, {std::cos(now_rad), std::sin(now_rad)});
+}
+
+int SideKeeper::assign(const std::array<cv::Point2d, 2>& candidates, const SideVote& raw_vote, bool lateral,
                        double height_px) {
+  const SideVote vote = turned(raw_vote);
   // Facing or backing the camera the image order is strong evidence; from the side the depth order is weaker.
   const double weight = lateral ? 1.0 : kFacingVoteWeight;
   int left = vote.left;
@@ -122,7 +161,18 @@ int SideKeeper::assign(const std::array<cv::Point2d, 2>& candidates, const SideV
     evidence_ = std::min(evidence_, kMaxEvidence);
   }
   const auto l = static_cast<std::size_t>(left);
-  last_ = Labelled{candidates[l], candidates[1 - l]};
+  Labelled next{candidates[l], candidates[1 - l], {}, {}};
+  if (last_) {
+    // A jump beyond a foot's reach is a segmentation glitch, not movement: that foot then predicts standing.
+    const double max_step_px = kMaxFootStepRatio * height_px;
+    const auto smoothed = [max_step_px](const cv::Point2d& step, const cv::Point2d& velocity) {
+      if (cv::norm(step) > max_step_px) return cv::Point2d();
+      return step * kVelocitySmoothing + velocity * (1.0 - kVelocitySmoothing);
+    };
+    next.left_velocity = smoothed(next.left - last_->left, last_->left_velocity);
+    next.right_velocity = smoothed(next.right - last_->right, last_->right_velocity);
+  }
+  last_ = next;
   return left;
 }
 

@@ -13,6 +13,9 @@
 // votes are summed (capped at kMaxEvidence) for that carried identity and, once they outweigh it, it is
 // swapped. Where the feet are close together the matching is uncertain and the sum is damped, so the votes
 // right after a crossing decide. Facing or backing the camera the image order weighs more than depth order.
+// The matching predicts each foot from its own smoothed image velocity: where the swinging foot passes the
+// planted one, the nearest positions of the last frame would hand its label to the planted foot. In a turn the
+// heading lags (it is a chord over the last frames): the keeper turns it on by the turn rate before it votes.
 // Thread-safety: the functions are stateless; SideKeeper is not thread-safe.
 #pragma once
 
@@ -28,6 +31,12 @@
 namespace smc::pose {
 
 inline constexpr int kUnknownSide = -1;
+// Stereo compresses the depth difference of two nearby shins (the correlation window spans both legs): the
+// heading vote stretches it back by this much. On a diagonal the stride runs along the depth, and a compressed
+// depth difference would leak it into the left axis (fitted on walk-diagonal and tour: their shins' depth
+// differences come out at about 2/3 of the true ones). heading_vote cannot tell shins from hips, so the hips'
+// votes are stretched too, which they do not need.
+inline constexpr double kShinDepthStretch = 1.5;
 
 // Index (0 or 1) of the candidate farther from the camera: the smaller mask-aware ROI-average disparity
 // within radius_px; kUnknownSide when either has no disparity or they differ by less than 1/16 pixel.
@@ -39,8 +48,14 @@ int left_candidate(core::Direction direction, int farther);
 
 // One frame's vote: which candidate (0 or 1) is the left, with a strength in [0, 1] (0: no information).
 struct SideVote {
+  SideVote() = default;
+  SideVote(int left_candidate, double vote_strength) : left(left_candidate), strength(vote_strength) {}
+
   int left = 1;
   double strength = 0.0;
+  // A heading vote's geometry (zero for the other votes): the heading it was taken along, and candidate 0
+  // minus candidate 1 on the floor ((x, z) of the camera frame, the depth part stretched).
+  cv::Point2d heading_xz, difference_xz;
 };
 
 // The vote of the rules above. disparity_difference_px: disparity of candidate 1 minus candidate 0 (NaN when
@@ -52,6 +67,7 @@ SideVote side_vote(core::Direction direction, double disparity_difference_px, do
 // report's four rules are its special cases (walking right: the farther foot; away: the smaller x; ...), and
 // it holds in between, on a diagonal, where the stride runs along the depth and the depth rule fails.
 // candidates_m: the candidates in the camera frame; strength from their separation along the left axis.
+// The depth difference is stretched by kShinDepthStretch first.
 SideVote heading_vote(const std::array<cv::Point3d, 2>& candidates_m, const cv::Point2d& heading_xz);
 
 // The heading from the centre of mass over the last frames; none while the person moves less than
@@ -77,13 +93,19 @@ class SideKeeper {
  private:
   struct Labelled {
     cv::Point2d left, right;
+    cv::Point2d left_velocity, right_velocity;  // image pixels per frame, smoothed
   };
-  // The candidate that continues the last frame's left (nearest-neighbour matching of the pair), and how
-  // certain the matching is, in [0, 1].
+  // The candidate that continues the last frame's left (matching of the pair to where each foot's velocity
+  // takes it), and how certain the matching is, in [0, 1].
   int continued_left(const std::array<cv::Point2d, 2>& candidates, double height_px, double& certainty) const;
+
+  // A heading vote taken again along the heading where the turn has taken the person by now.
+  SideVote turned(const SideVote& vote);
 
   double evidence_ = 0.0;
   std::optional<Labelled> last_;
+  std::optional<double> last_heading_rad_;
+  double turn_rate_ = 0.0;  // radians per frame, smoothed
 };
 
 }  // namespace smc::pose

@@ -73,14 +73,46 @@ void FloorPlane::reset() {
   frames_since_fit_ = 0;
 }
 
+int FloorPlane::sample_bands(cv::Size image, int refresh_frames) {
+  return image.width >= kBandMinWidthPx ? std::clamp(refresh_frames, 1, kBands) : 1;
+}
+
+cv::Rect FloorPlane::sample_band(cv::Size image, int band, int bands) {
+  const cv::Rect lower = sample_region(image);
+  const int top = lower.y + lower.height * band / bands, bottom = lower.y + lower.height * (band + 1) / bands;
+  return {0, top, image.width, bottom - top};
+}
+
+int FloorPlane::band_at(int frames_since_fit, int bands, int refresh_frames) {
+  const int band = frames_since_fit - (refresh_frames - bands + 1);
+  return band >= 0 && band < bands ? band : -1;
+}
+
+cv::Rect FloorPlane::due_region(int refresh_frames, cv::Size image) const {
+  if (!valid_) return sample_region(image);
+  const int bands = sample_bands(image, refresh_frames);
+  const int band = band_at(frames_since_fit_ + 1, bands, refresh_frames);
+  return band < 0 ? cv::Rect() : sample_band(image, band, bands);
+}
+
 bool FloorPlane::update(const cv::Mat& disparity16, const stereo::RectifiedGeometry& geometry, const cv::Rect& exclude,
                         int refresh_frames) {
   ++frames_since_fit_;
-  if (valid_ && frames_since_fit_ < refresh_frames) return true;
+  if (!valid_) {
+    samples_.clear();
+    collect_samples(disparity16, sample_region(disparity16.size()), exclude);
+  } else {
+    const int bands = sample_bands(disparity16.size(), refresh_frames);
+    const int band = band_at(frames_since_fit_, bands, refresh_frames);
+    if (band < 0) return true;
+    if (band == 0) samples_.clear();
+    collect_samples(disparity16, sample_band(disparity16.size(), band, bands), exclude);
+    if (band + 1 < bands) return true;
+  }
   frames_since_fit_ = 0;
   cv::Vec3d plane;
   double noise_px = 0;
-  if (!fit(disparity16, exclude, plane, noise_px)) return valid_;  // keep the previous model, if any
+  if (!fit(disparity16, plane, noise_px)) return valid_;  // keep the previous model, if any
   if (valid_) {
     plane = (1.0 - kSmoothing) * cv::Vec3d(a_, b_, c_) + kSmoothing * plane;
     noise_px = (1.0 - kSmoothing) * noise_px_ + kSmoothing * noise_px;
@@ -103,10 +135,11 @@ void FloorPlane::set_plane(const cv::Vec3d& plane, double noise_px, const stereo
   valid_ = true;
 }
 
-bool FloorPlane::fit(const cv::Mat& disparity16, const cv::Rect& exclude, cv::Vec3d& plane, double& noise_px) {
-  samples_.clear();
-  const int first_row = static_cast<int>(disparity16.rows * (1.0 - kLowerPartFraction));
-  for (int v = first_row; v < disparity16.rows; v += kSampleStridePx) {
+void FloorPlane::collect_samples(const cv::Mat& disparity16, const cv::Rect& rows, const cv::Rect& exclude) {
+  const int first_row = sample_region(disparity16.size()).y;
+  const int start =
+      first_row + (std::max(rows.y - first_row, 0) + kSampleStridePx - 1) / kSampleStridePx * kSampleStridePx;
+  for (int v = start; v < rows.y + rows.height; v += kSampleStridePx) {
     const short* row = disparity16.ptr<short>(v);
     for (int u = kSampleStridePx / 2; u < disparity16.cols; u += kSampleStridePx) {
       if (row[u] <= 0 || exclude.contains(cv::Point(u, v))) continue;
@@ -114,6 +147,9 @@ bool FloorPlane::fit(const cv::Mat& disparity16, const cv::Rect& exclude, cv::Ve
                             static_cast<float>(row[u]) / static_cast<float>(stereo::kDisparityScale));
     }
   }
+}
+
+bool FloorPlane::fit(const cv::Mat& disparity16, cv::Vec3d& plane, double& noise_px) {
   if (samples_.size() < kMinSamples) return false;
   const double tolerance_scale = disparity_tolerance_scale(disparity16.size());
   const double inlier_px = kInlierPx * tolerance_scale;

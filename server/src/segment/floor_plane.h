@@ -20,15 +20,26 @@ class FloorPlane {
  public:
   // Fits when the model is invalid or refresh_frames frames have passed since the last fit. Samples inside
   // `exclude` (the last person's box) are skipped. Returns valid().
+  // A refit of a valid model at a width of kBandMinWidthPx or more collects its samples over the last
+  // sample_bands() frames before it, one band of the lower part's rows per frame (the floor does not move), so
+  // that region-of-interest stereo matches a third of the floor's rows on each of those frames rather than all
+  // of them on one (issue 7: that frame's stereo had doubled, the tail of the latency). A first fit, and any
+  // fit below that width, reads the whole lower part of its own frame.
   bool update(const cv::Mat& disparity16, const stereo::RectifiedGeometry& geometry, const cv::Rect& exclude,
               int refresh_frames);
   bool valid() const { return valid_; }
   void reset();
-  // Whether the next update() fits (and so reads the disparity of sample_region()), for region-of-interest
-  // stereo (issue 7).
+  // Whether the next update() fits, for region-of-interest stereo (issue 7).
   bool fit_due(int refresh_frames) const { return !valid_ || frames_since_fit_ + 1 >= refresh_frames; }
+  // The rows whose disparity the next update() reads (a band, or the whole lower part), else empty.
+  cv::Rect due_region(int refresh_frames, cv::Size image) const;
   // The rows a fit samples: the lower part of the image, full width.
   static cv::Rect sample_region(cv::Size image);
+  // The bands a refit of a valid model collects its samples from, one per frame, and band `band` of them.
+  static int sample_bands(cv::Size image, int refresh_frames);
+  static cv::Rect sample_band(cv::Size image, int band, int bands);
+  static constexpr int kBandMinWidthPx = 480;
+  static constexpr int kBands = 3;
   // Factor on the fit's disparity tolerances (inlier bands, noise window) for an image of this size.
   static double disparity_tolerance_scale(cv::Size image);
 
@@ -40,7 +51,12 @@ class FloorPlane {
   double noise_px() const { return noise_px_; }
 
  private:
-  bool fit(const cv::Mat& disparity16, const cv::Rect& exclude, cv::Vec3d& plane, double& noise_px);
+  // The band of this refit cycle that update() collects on the frame frames_since_fit frames after the last
+  // fit, or -1 on the frames that collect nothing.
+  static int band_at(int frames_since_fit, int bands, int refresh_frames);
+  // Adds the samples of rows (stride-aligned to the lower part's first row) outside exclude.
+  void collect_samples(const cv::Mat& disparity16, const cv::Rect& rows, const cv::Rect& exclude);
+  bool fit(const cv::Mat& disparity16, cv::Vec3d& plane, double& noise_px);
   void set_plane(const cv::Vec3d& plane, double noise_px, const stereo::RectifiedGeometry& geometry);
 
   bool valid_ = false;

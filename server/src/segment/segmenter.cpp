@@ -33,11 +33,9 @@ Segmenter::Segmenter(const SegmentOptions& options, const stereo::StereoOptions&
     : options_(checked(options)),
       stereo_options_(stereo_options),
       geometry_(geometry),
-      difference_(options.difference_threshold),
       filter_(options.close_kernel_px) {}
 
 void Segmenter::reset() {
-  difference_.reset();
   floor_.reset();
   memory_ = Memory{};
   previous_disparity16_.release();
@@ -125,35 +123,44 @@ bool Segmenter::segment_from(const Seed& seed, const cv::Mat& motion, const cv::
 
   const int min_area_px =
       std::max(1, static_cast<int>(std::ceil(options_.min_person_fraction * static_cast<double>(motion.total()))));
-  cv::Mat mask = cv::Mat::zeros(image_size_, CV_8UC1);
+  // One image-size buffer for every frame (issue 7): select() needs it zero, so only what it last wrote is cleared.
+  if (person_mask_.size() != image_size_) {
+    person_mask_ = cv::Mat::zeros(image_size_, CV_8UC1);
+  } else if (!person_written_.empty()) {
+    person_mask_(person_written_).setTo(0);
+  }
   const cv::Mat seed_motion = seed.from_motion ? motion : cv::Mat();
   cv::Rect kept_box;
   const cv::Rect remembered = memory_.valid ? memory_.bbox : cv::Rect();
-  if (selector_.select(region, filter_.region_rect(), seed.window, seed_motion, seed.com_px, remembered,
-                       memory_.area_px, min_area_px, mask, kept_box) == 0) {
-    return false;
-  }
-  describe_mask(mask, kept_box, person);
+  const int area = selector_.select(region, filter_.region_rect(), seed.window, seed_motion, seed.com_px, remembered,
+                                    memory_.area_px, min_area_px, person_mask_, kept_box);
+  person_written_ = kept_box;  // holds every pixel written; empty when nothing was
+  if (area == 0) return false;
+  describe_mask(person_mask_, kept_box, person);
   if (!person.found) return false;
-  person.disparity_px = robust_disparity(disparity16, mask, person.bbox, band, histogram_).value_or(seed.disparity_px);
+  person.disparity_px =
+      robust_disparity(disparity16, person_mask_, person.bbox, band, histogram_).value_or(seed.disparity_px);
   person.depth_m = geometry_.depth_at_disparity(person.disparity_px);
-  person.mask = mask;
+  person.mask = person_mask_;  // a header: valid until the next segment()
   return true;
 }
 
-const SegmentationResult& Segmenter::segment(const cv::Mat& left_gray, const cv::Mat& disparity16) {
+const SegmentationResult& Segmenter::segment(const cv::Mat& left_gray, const DoubleFrameDifference& difference,
+                                             const cv::Mat& disparity16) {
   SMC_CHECK(left_gray.type() == CV_8UC1, "grey 8-bit image expected, type " << left_gray.type());
   SMC_CHECK(disparity16.type() == CV_16SC1, "CV_16S disparity expected, type " << disparity16.type());
   SMC_CHECK(left_gray.size() == disparity16.size(), left_gray.size() << " vs " << disparity16.size());
+  // Catches a caller that did not push this frame (a reset or never-pushed difference has no motion buffer).
+  SMC_CHECK(difference.motion().size() == left_gray.size(),
+            "push left_gray into the difference first: motion " << difference.motion().size());
   if (left_gray.size() != image_size_) {
     reset();
     image_size_ = left_gray.size();
   }
   result_.people.clear();
 
-  difference_.push(left_gray);
-  const cv::Mat& motion = difference_.motion();
-  result_.motion_mask = motion.clone();  // a fresh buffer: previews may hold it while the next frame runs
+  const cv::Mat& motion = difference.motion();
+  result_.motion_mask = motion;  // a header, no copy: the preview copies what it hands to its thread
   result_.floor_valid =
       options_.remove_floor &&
       floor_.update(disparity16, geometry_, memory_.valid ? memory_.bbox : cv::Rect(), options_.floor_refresh_frames);
@@ -161,7 +168,7 @@ const SegmentationResult& Segmenter::segment(const cv::Mat& left_gray, const cv:
   // One person for now (report 5.1); each seed is tried in turn, motion first.
   Silhouette person;
   Seed seed;
-  bool found = difference_.ready() && !previous_disparity16_.empty() &&
+  bool found = difference.ready() && !previous_disparity16_.empty() &&
                motion_seed(motion, previous_disparity16_, seed) && segment_from(seed, motion, disparity16, person);
   if (found) {
     memory_.frames_without_motion = 0;

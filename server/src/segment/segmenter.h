@@ -1,12 +1,13 @@
-// Segmentation of the moving person (report 2.2.1 eq. 2.6-2.8 and 3.2): double frame difference of the
-// rectified left images (frame_difference.h), its centre of mass, the mover's disparity, a disparity band
+// Segmentation of the moving person (report 2.2.1 eq. 2.6-2.8 and 3.2): from the double frame difference of the
+// rectified left images (frame_difference.h, owned and pushed by the caller, which needs the same motion before
+// stereo: issue 7, one difference per frame), its centre of mass, the mover's disparity, a disparity band
 // around it inside a window around the motion, removal of the floor (its plane fitted in disparity space,
 // floor_plane.h), clean-up (disparity_filter.h), the person's connected components (components.h), and the
 // centre of mass of the result. The mover's disparity is read from the previous frame's disparity (where the
 // motion mask shows it) as the upper quartile under the mask: what a mover uncovers is always farther.
 // Remembers the last silhouette: a person who stops moving, or of whom only an arm moves, stays segmented
 // whole for memory_frames; a global illumination change (no or whole-frame "motion") is bridged the same way.
-// Thread-safety: not thread-safe (keeps the previous frames).
+// Thread-safety: not thread-safe (keeps the previous frame's disparity and the result buffers).
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -45,7 +46,7 @@ struct SegmentOptions {
 
 struct Silhouette {
   bool found = false;
-  cv::Mat mask;        // CV_8U, 255 inside the person, image size
+  cv::Mat mask;        // CV_8U, 255 inside the person, image size (Segmenter: its reused buffer, see segment())
   cv::Rect bbox;       // of mask
   cv::Point2d com_px;  // centre of mass of mask (eq. 3.1, 3.2)
   double area_px = 0;
@@ -54,7 +55,7 @@ struct Silhouette {
 };
 
 struct SegmentationResult {
-  cv::Mat motion_mask;             // double difference result (CV_8U), for the mask preview
+  cv::Mat motion_mask;             // double difference result (CV_8U), for the mask preview; a header, see segment()
   std::vector<Silhouette> people;  // at most one person for now
   bool floor_valid = false;
 };
@@ -64,16 +65,23 @@ class Segmenter {
   Segmenter(const SegmentOptions& options, const stereo::StereoOptions& stereo_options,
             const stereo::RectifiedGeometry& geometry);
 
-  // left_gray: rectified left image (CV_8U); disparity16: CV_16S fixed point of the same frame. The masks of
-  // the result are new buffers each frame, so a consumer may keep them; the result itself is overwritten by the
-  // next call. geometry must outlive the segmenter.
-  const SegmentationResult& segment(const cv::Mat& left_gray, const cv::Mat& disparity16);
+  // left_gray: rectified left image (CV_8U); disparity16: CV_16S fixed point of the same frame. difference: the
+  // caller's double difference, into which left_gray has already been pushed (so difference.motion() is this
+  // frame's; before its third frame, no motion); the caller also resets it wherever it resets the segmenter.
+  // The result and its masks are valid until the next segment() or push() into difference, whichever comes first:
+  // the person's mask is a buffer of the segmenter rewritten by the next call, and motion_mask a header of
+  // difference.motion(). A consumer that keeps a mask longer must clone it (issue 7: no per-frame allocation).
+  // geometry must outlive the segmenter.
+  const SegmentationResult& segment(const cv::Mat& left_gray, const DoubleFrameDifference& difference,
+                                    const cv::Mat& disparity16);
+  // Forgets the previous frame, the floor and the remembered person; the caller's DoubleFrameDifference is not
+  // touched.
   void reset();
-  // Where the next segment() reads its frame's disparity for the floor: the floor's sample rows when the plane
-  // is refitted on that frame, else empty (issue 7: region-of-interest stereo matches them only then).
+  // Where the next segment() reads its frame's disparity for the floor (FloorPlane::due_region): the floor's
+  // sample rows on a frame that refits the plane or collects a band for it, else empty (issue 7:
+  // region-of-interest stereo matches them only then).
   cv::Rect floor_region_due(cv::Size image) const {
-    return options_.remove_floor && floor_.fit_due(options_.floor_refresh_frames) ? FloorPlane::sample_region(image)
-                                                                                  : cv::Rect();
+    return options_.remove_floor ? floor_.due_region(options_.floor_refresh_frames, image) : cv::Rect();
   }
 
  private:
@@ -107,13 +115,14 @@ class Segmenter {
   SegmentOptions options_;
   stereo::StereoOptions stereo_options_;
   const stereo::RectifiedGeometry& geometry_;
-  DoubleFrameDifference difference_;
   FloorPlane floor_;
   DisparityFilter filter_;
   ComponentSelector selector_;
   Memory memory_;
   cv::Size image_size_;
   cv::Mat previous_disparity16_;
+  cv::Mat person_mask_;      // the silhouette's buffer, reused: zero outside person_written_
+  cv::Rect person_written_;  // where the last select() may have written into person_mask_
   std::vector<int> histogram_;
   SegmentationResult result_;
 };

@@ -10,8 +10,8 @@
 namespace smc::stereo {
 
 DepthLookup::DepthLookup(const cv::Mat& disparity16, const RectifiedGeometry& geometry, const StereoOptions& options,
-                         const cv::Mat& mask)
-    : disparity16_(disparity16), geometry_(geometry), options_(options), mask_(mask) {
+                         const cv::Mat& mask, std::vector<short>* scratch)
+    : disparity16_(disparity16), geometry_(geometry), options_(options), mask_(mask), scratch_(scratch) {
   SMC_CHECK(disparity16.type() == CV_16SC1, "CV_16S disparity expected");
   SMC_CHECK(mask.empty() || (mask.type() == CV_8UC1 && mask.size() == disparity16.size()));
   // A disparity of 0 is "at infinity": no depth. Values at or below min_disparity are StereoBM's invalid marks.
@@ -53,7 +53,8 @@ std::optional<double> DepthLookup::band_disparity(const cv::Point2d& from, const
   const int y1 = std::min(disparity16_.rows - 1, static_cast<int>(std::lround(std::max(from.y, to.y))));
   const double dy = to.y - from.y;
   const double margin_fraction = 0.5 * (1.0 - std::clamp(inner_fraction, 0.0, 1.0));
-  std::vector<short> values;
+  std::vector<short>& values = band_values();  // reused: called per joint per frame
+  values.clear();
   for (int y = y0; y <= y1; ++y) {
     const double t = std::abs(dy) > 0 ? (y - from.y) / dy : 0.0;
     const int x = static_cast<int>(std::lround(from.x + t * (to.x - from.x)));

@@ -2,12 +2,14 @@
 // pixel when it has one, else the average of the valid disparities in a square region of interest around
 // it (grown step by step up to a limit), optionally restricted to a mask (the person's silhouette, so that
 // background disparities are not averaged in). Counts how often each source was needed, as report 4.3 does.
-// Thread-safety: not thread-safe (counters); cheap to construct per frame.
+// Thread-safety: not thread-safe (counters, the band's scratch buffer, also from const members); cheap to
+// construct per frame, and without heap allocation when the caller lends it the scratch buffer.
 #pragma once
 
 #include <opencv2/core.hpp>
 
 #include <optional>
+#include <vector>
 
 #include "core/result.h"
 #include "stereo/rectification.h"
@@ -23,8 +25,11 @@ struct DepthSample {
 class DepthLookup {
  public:
   // disparity16: CV_16S fixed point from Matcher; mask: optional CV_8U, non-zero where samples may come from.
+  // scratch: optional buffer for band_disparity(), owned by a caller that constructs a lookup every frame, so that
+  // its capacity outlives the lookup (issue 7: no per-frame allocation); it must outlive the lookup and not be
+  // shared with a lookup used at the same time. Without it the lookup uses a buffer of its own.
   DepthLookup(const cv::Mat& disparity16, const RectifiedGeometry& geometry, const StereoOptions& options,
-              const cv::Mat& mask = cv::Mat());
+              const cv::Mat& mask = cv::Mat(), std::vector<short>* scratch = nullptr);
 
   // Disparity at a pixel: direct, else ROI average; nullopt when the largest ROI holds no valid disparity.
   std::optional<DepthSample> disparity_at(const cv::Point2d& pixel);
@@ -45,6 +50,8 @@ class DepthLookup {
  private:
   bool valid_at(int x, int y) const;
   bool in_run(int x, int y) const;  // inside the mask, or (no mask) a valid disparity
+  // Resolved at each use rather than stored as one pointer, so that a copied lookup does not point into another.
+  std::vector<short>& band_values() const { return scratch_ != nullptr ? *scratch_ : own_scratch_; }
 
   const cv::Mat& disparity16_;
   const RectifiedGeometry& geometry_;
@@ -52,6 +59,8 @@ class DepthLookup {
   cv::Mat mask_;
   int min_valid_ = 0;
   core::DepthLookupStats stats_;
+  std::vector<short>* scratch_ = nullptr;   // the caller's, or nullptr
+  mutable std::vector<short> own_scratch_;  // band_disparity's values when the caller lends none
 };
 
 }  // namespace smc::stereo

@@ -45,8 +45,9 @@ class Matcher {
   // Extra pixels matched around a region so that a surface crossing its edge keeps enough of its extent for
   // the speckle filter (surface validation) to judge it as the full frame would.
   static constexpr int kSpeckleMarginPx = 8;
-  // Crop sizes are rounded up to this so that StereoBM's buffers are reallocated rarely.
-  static constexpr int kCropQuantumPx = 32;
+  // Crop sizes are rounded up to this so that StereoBM's buffers are reallocated rarely; 32 had added about a
+  // quarter to a person's crop at 320x240, for no measurable saving.
+  static constexpr int kCropQuantumPx = 16;
   static constexpr int kBands = 2;
   // A region is split only when each band keeps at least this many rows: below it, the rows both crops
   // match twice (their reach beyond the band) cost more than the second thread saves.

@@ -149,5 +149,64 @@ TEST(SideKeeper, ResetForgetsTheIdentity) {
   EXPECT_EQ(keeper.assign(candidates, SideVote{0, 0.2}, true, 120.0), 0);
 }
 
+// A diagonal (walking right and away): the left foot 0.1 m to the left and 0.6 m ahead of the right one, as the
+// cameras see it, with the depth difference of the shins compressed by stereo.
+TEST(HeadingVote, StretchesTheCompressedDepthOnADiagonal) {
+  const cv::Point2d heading(0.6, 0.8), left_axis(-heading.y, heading.x);
+  const cv::Point2d true_difference = left_axis * 0.1 + heading * 0.6;  // left minus right, on the floor
+  const cv::Point3d right(0.0, 1.0, 4.0);
+  const cv::Point3d left = right + cv::Point3d(true_difference.x, 0.0, true_difference.y / kShinDepthStretch);
+  // Unstretched, the stride leaks into the left axis and outweighs the step width.
+  EXPECT_LT(cv::Point2d(left.x - right.x, left.z - right.z).dot(left_axis), 0.0);
+  EXPECT_EQ(heading_vote({left, right}, heading).left, 0);
+  EXPECT_EQ(heading_vote({right, left}, heading).left, 1);
+}
+
+TEST(SideKeeper, PredictsTheSwingingFootThroughACrossing) {
+  // The left foot swings 12 px a frame past the planted right foot at x = 100. Right after the crossing the
+  // swinging foot's point lags and the planted one's jumps back: nearest to the last frame's labels, the
+  // planted foot would take the left label; where each foot's own movement takes it, it does not.
+  SideKeeper keeper;
+  EXPECT_EQ(keeper.assign({cv::Point2d(40, 200), cv::Point2d(100, 200)}, SideVote{0, 1.0}, true, 120.0), 0);
+  for (const double x : {52.0, 64.0, 76.0, 88.0, 97.0}) {
+    EXPECT_EQ(keeper.assign({cv::Point2d(x, 200), cv::Point2d(100, 200)}, SideVote{}, true, 120.0), 0) << x;
+  }
+  EXPECT_EQ(keeper.assign({cv::Point2d(95, 200), cv::Point2d(106, 200)}, SideVote{}, true, 120.0), 1);
+  for (const double x : {118.0, 130.0, 142.0}) {
+    EXPECT_EQ(keeper.assign({cv::Point2d(100, 200), cv::Point2d(x, 200)}, SideVote{}, true, 120.0), 1) << x;
+  }
+}
+
+TEST(SideKeeper, AGlitchDoesNotSetAFootMoving) {
+  // Both feet stand; in one frame the left foot's point jumps 40 px (a third of the height: a segmentation
+  // glitch, beyond a foot's reach). Taken as movement it would predict the left foot onto the right one, the
+  // matching would lose its certainty and one contrary vote would swap the sides.
+  SideKeeper keeper;
+  EXPECT_EQ(keeper.assign({cv::Point2d(40, 200), cv::Point2d(100, 200)}, SideVote{0, 1.0}, true, 120.0), 0);
+  EXPECT_EQ(keeper.assign({cv::Point2d(40, 200), cv::Point2d(100, 200)}, SideVote{}, true, 120.0), 0);
+  EXPECT_EQ(keeper.assign({cv::Point2d(80, 200), cv::Point2d(100, 200)}, SideVote{}, true, 120.0), 0);
+  EXPECT_EQ(keeper.assign({cv::Point2d(42, 200), cv::Point2d(100, 200)}, SideVote{1, 0.5}, true, 120.0), 0);
+}
+
+TEST(SideKeeper, FollowsTheHeadingThroughATurn) {
+  // A steady turn of 0.08 rad a frame (radius 0.5 m at 1.2 m/s); the heading given lags it by 4 frames. The
+  // left foot is 0.1 m to the left and 0.5 m behind the right one: along the lagging heading's left axis the
+  // stride outweighs the step width, and each frame's vote on its own names the wrong foot.
+  constexpr double kTurnRad = 0.08, kLagFrames = 4.0;
+  SideKeeper keeper;
+  int left = kUnknownSide;
+  for (int frame = 0; frame < 12; ++frame) {
+    const double given_rad = kTurnRad * frame, true_rad = given_rad + kTurnRad * kLagFrames;
+    const cv::Point2d given(std::cos(given_rad), std::sin(given_rad)), walking(std::cos(true_rad), std::sin(true_rad));
+    const cv::Point2d true_difference = cv::Point2d(-walking.y, walking.x) * 0.1 - walking * 0.5;
+    const cv::Point3d right(0.0, 1.0, 4.0);
+    const cv::Point3d left_foot = right + cv::Point3d(true_difference.x, 0.0, true_difference.y / kShinDepthStretch);
+    const SideVote vote = heading_vote({left_foot, right}, given);
+    ASSERT_EQ(vote.left, 1) << "frame " << frame;  // wrong on its own
+    left = keeper.assign({cv::Point2d(100, 200), cv::Point2d(160, 200)}, vote, true, 120.0);
+  }
+  EXPECT_EQ(left, 0);
+}
+
 }  // namespace
 }  // namespace smc::pose

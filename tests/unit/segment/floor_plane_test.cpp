@@ -107,5 +107,52 @@ TEST(FloorPlane, KeepsItsModelBetweenRefreshes) {
   EXPECT_FALSE(floor.valid());
 }
 
+TEST(FloorPlane, ARefitAtLargerSizesReadsOneBandPerFrame) {
+  // Issue 7: at 640x480 a refit of a valid model reads the lower part as three bands on its last three frames,
+  // so that no single frame matches all of the floor's rows; the plane is the one the whole part gives.
+  constexpr int kScale = 2, kRefresh = 10;
+  const stereo::RectifiedGeometry g =
+      test::make_geometry({320 * kScale, 240 * kScale}, test::kFocalPx * kScale, test::kBaselineM);
+  const cv::Mat scene = scaled_floor_scene(g, kScale, 0.0);
+  FloorPlane banded;
+  EXPECT_EQ(banded.due_region(kRefresh, g.image_size), FloorPlane::sample_region(g.image_size));  // first fit
+  ASSERT_TRUE(banded.update(scene, g, cv::Rect(), kRefresh));
+  std::vector<cv::Rect> due;
+  for (int frame = 1; frame <= kRefresh; ++frame) {
+    due.push_back(banded.due_region(kRefresh, g.image_size));
+    // Only the due rows hold disparities: a fit that read any other row would see none there.
+    cv::Mat visible = test::constant_disparity(g.image_size, -1.0);
+    if (!due.back().empty()) scene(due.back()).copyTo(visible(due.back()));
+    ASSERT_TRUE(banded.update(visible, g, cv::Rect(), kRefresh));
+  }
+  for (int frame = 0; frame < kRefresh - FloorPlane::kBands; ++frame) EXPECT_TRUE(due[frame].empty()) << frame;
+  const cv::Rect lower = FloorPlane::sample_region(g.image_size);
+  int rows = 0;
+  for (int band = 0; band < FloorPlane::kBands; ++band) {
+    const cv::Rect& r = due[kRefresh - FloorPlane::kBands + band];
+    EXPECT_EQ(r, FloorPlane::sample_band(g.image_size, band, FloorPlane::kBands));
+    EXPECT_EQ(r.width, g.image_size.width);
+    rows += r.height;
+  }
+  EXPECT_EQ(rows, lower.height);  // the bands tile the lower part
+  FloorPlane whole;
+  ASSERT_TRUE(whole.update(scene, g, cv::Rect(), kRefresh));
+  EXPECT_NEAR(banded.camera_height_m(), kCameraHeightM, 0.01);
+  EXPECT_NEAR(banded.disparity_at(100, 440), whole.disparity_at(100, 440), 0.02);
+  // The refit happened on the last band's frame: the next frames collect nothing until the next cycle.
+  EXPECT_TRUE(banded.due_region(kRefresh, g.image_size).empty());
+}
+
+TEST(FloorPlane, SmallImagesReadTheWholeLowerPartOnTheRefitFrame) {
+  const stereo::RectifiedGeometry g = test::make_geometry();
+  FloorPlane floor;
+  ASSERT_TRUE(floor.update(floor_scene(g, 0.0), g, cv::Rect(), 3));
+  for (int frame = 1; frame < 3; ++frame) {
+    EXPECT_TRUE(floor.due_region(3, g.image_size).empty()) << frame;
+    ASSERT_TRUE(floor.update(floor_scene(g, 0.0), g, cv::Rect(), 3));
+  }
+  EXPECT_EQ(floor.due_region(3, g.image_size), FloorPlane::sample_region(g.image_size));
+}
+
 }  // namespace
 }  // namespace smc::segment

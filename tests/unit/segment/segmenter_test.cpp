@@ -5,6 +5,7 @@
 
 #include <chrono>
 
+#include "core/check.h"
 #include "unit/segment/test_geometry.h"
 #include "unit/segment/test_timing.h"
 
@@ -78,6 +79,24 @@ void expect_person(const SegmentationResult& result, int x, const char* what) {
   EXPECT_NEAR(person.depth_m, test::kFocalPx * test::kBaselineM / Scene::kPersonPx, 1e-9) << what;
 }
 
+// The segmenter with the caller's side of its contract: a double difference that each frame is pushed into
+// before segment().
+class MotionSegmenter {
+ public:
+  MotionSegmenter(const SegmentOptions& options, const stereo::RectifiedGeometry& geometry)
+      : difference_(options.difference_threshold), segmenter_(options, stereo::StereoOptions{}, geometry) {}
+
+  const SegmentationResult& segment(const cv::Mat& left_gray, const cv::Mat& disparity16) {
+    difference_.push(left_gray);
+    return segmenter_.segment(left_gray, difference_, disparity16);
+  }
+  const DoubleFrameDifference& difference() const { return difference_; }
+
+ private:
+  DoubleFrameDifference difference_;
+  Segmenter segmenter_;
+};
+
 SegmentOptions options_with_memory(int frames) {
   SegmentOptions options;
   options.memory_frames = frames;
@@ -86,7 +105,7 @@ SegmentOptions options_with_memory(int frames) {
 
 TEST(Segmenter, FindsTheMovingRectangleAndExcludesTheFloor) {
   const Scene scene;
-  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
+  MotionSegmenter segmenter(SegmentOptions{}, scene.geometry());
   for (int frame = 0; frame < 12; ++frame) {
     const int x = 60 + 4 * frame;
     const SegmentationResult& result = segmenter.segment(scene.left(x), scene.disparity(x));
@@ -105,7 +124,7 @@ TEST(Segmenter, WithoutFloorRemovalTheFloorInTheBandJoinsThePerson) {
   const Scene scene;
   SegmentOptions options;
   options.remove_floor = false;
-  Segmenter segmenter(options, stereo::StereoOptions{}, scene.geometry());
+  MotionSegmenter segmenter(options, scene.geometry());
   const SegmentationResult* result = nullptr;
   for (int frame = 0; frame < 4; ++frame)
     result = &segmenter.segment(scene.left(60 + 4 * frame), scene.disparity(60 + 4 * frame));
@@ -116,7 +135,7 @@ TEST(Segmenter, WithoutFloorRemovalTheFloorInTheBandJoinsThePerson) {
 
 TEST(Segmenter, NothingMovingMeansNobody) {
   const Scene scene;
-  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
+  MotionSegmenter segmenter(SegmentOptions{}, scene.geometry());
   for (int frame = 0; frame < 5; ++frame) {
     EXPECT_TRUE(segmenter.segment(scene.left(100), scene.disparity(100)).people.empty());
   }
@@ -124,7 +143,7 @@ TEST(Segmenter, NothingMovingMeansNobody) {
 
 TEST(Segmenter, KeepsAStationaryPersonForMemoryFramesThenDropsThem) {
   const Scene scene;
-  Segmenter segmenter(options_with_memory(5), stereo::StereoOptions{}, scene.geometry());
+  MotionSegmenter segmenter(options_with_memory(5), scene.geometry());
   int x = 60;
   for (int frame = 0; frame < 6; ++frame, x += 4) segmenter.segment(scene.left(x), scene.disparity(x));
   x -= 4;
@@ -145,7 +164,7 @@ TEST(Segmenter, KeepsAStationaryPersonForMemoryFramesThenDropsThem) {
 TEST(Segmenter, SegmentsTheWholeBodyWhenOnlyAnArmMoves) {
   // Report 3.2: the disparity filter segments the whole person even when only part of it moves.
   const Scene scene;
-  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
+  MotionSegmenter segmenter(SegmentOptions{}, scene.geometry());
   int x = 60;
   for (int frame = 0; frame < 5; ++frame, x += 4) segmenter.segment(scene.left(x), scene.disparity(x));
   x -= 4;
@@ -165,7 +184,7 @@ TEST(Segmenter, KeepsTheBodyWhenOnlyADetachedArmOverlapsTheMotion) {
   // The waving arm is cut off from the body by a disparity gap: the component that overlaps the motion is
   // the arm alone, and the remembered body is kept with it.
   const Scene scene;
-  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
+  MotionSegmenter segmenter(SegmentOptions{}, scene.geometry());
   int x = 60;
   for (int frame = 0; frame < 5; ++frame, x += 4) segmenter.segment(scene.left(x), scene.disparity(x));
   x -= 4;
@@ -183,7 +202,7 @@ TEST(Segmenter, KeepsTheBodyWhenOnlyADetachedArmOverlapsTheMotion) {
 
 TEST(Segmenter, RecoversWithinAFewFramesAfterABrightnessStep) {
   const Scene scene;
-  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
+  MotionSegmenter segmenter(SegmentOptions{}, scene.geometry());
   int x = 60;
   for (int frame = 0; frame < 5; ++frame, x += 4) segmenter.segment(scene.left(x), scene.disparity(x));
   // A gain ramp over two frames (+30, +60): at its second frame both differences cover the whole image,
@@ -203,7 +222,7 @@ TEST(Segmenter, RecoversWithinAFewFramesAfterABrightnessStep) {
 
 TEST(Segmenter, RecoversAfterASingleBrightnessStep) {
   const Scene scene;
-  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
+  MotionSegmenter segmenter(SegmentOptions{}, scene.geometry());
   int x = 60;
   for (int frame = 0; frame < 5; ++frame, x += 4) segmenter.segment(scene.left(x), scene.disparity(x));
   for (int frame = 0; frame < 6; ++frame, x += 4) {
@@ -212,28 +231,36 @@ TEST(Segmenter, RecoversAfterASingleBrightnessStep) {
   }
 }
 
-TEST(Segmenter, ResultMasksAreFreshBuffersEachFrame) {
+TEST(Segmenter, ResultMasksReuseTheirBuffersAndHoldOnlyTheCurrentFrame) {
+  // Issue 7, no per-frame allocation: the person's mask is one buffer rewritten each frame and the motion mask a
+  // header of the caller's difference, so a consumer that keeps a mask past the next frame must clone it.
   const Scene scene;
-  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
-  cv::Mat kept_mask, kept_motion;
-  for (int frame = 0; frame < 6; ++frame) {
+  MotionSegmenter segmenter(SegmentOptions{}, scene.geometry());
+  const unsigned char* mask_data = nullptr;
+  for (int frame = 0; frame < 8; ++frame) {
     const int x = 60 + 4 * frame;
     const SegmentationResult& result = segmenter.segment(scene.left(x), scene.disparity(x));
-    if (frame == 3) {
-      kept_mask = result.people.at(0).mask;
-      kept_motion = result.motion_mask;
-    }
+    if (frame < 2) continue;
+    EXPECT_EQ(result.motion_mask.data, segmenter.difference().motion().data) << frame;
+    ASSERT_EQ(result.people.size(), 1u) << frame;
+    if (mask_data == nullptr) mask_data = result.people[0].mask.data;
+    EXPECT_EQ(result.people[0].mask.data, mask_data) << frame;
+    expect_person(result, x, "reused buffer");  // nothing is left of the last frame's silhouette
   }
-  // A consumer that kept frame 3's masks still sees frame 3.
-  EXPECT_EQ(cv::boundingRect(kept_mask).x, 60 + 12);
-  EXPECT_LT(cv::boundingRect(kept_motion).x, 60 + 16);
+}
+
+TEST(Segmenter, RejectsADifferenceThisFrameWasNotPushedInto) {
+  const Scene scene;
+  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
+  const DoubleFrameDifference never_pushed(SegmentOptions{}.difference_threshold);
+  EXPECT_THROW(segmenter.segment(scene.left(60), never_pushed, scene.disparity(60)), core::CheckFailure);
 }
 
 TEST(Segmenter, IsFastAt320x240) {
   // The whole pipeline must run at 200 frames/s on one core; segmentation gets a fraction of 5 ms. The bound
   // is loose for a shared machine; the measured time is printed.
   const Scene scene;
-  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
+  MotionSegmenter segmenter(SegmentOptions{}, scene.geometry());
   std::vector<cv::Mat> lefts, disparities;
   for (int frame = 0; frame < 20; ++frame) {
     lefts.push_back(scene.left(60 + 4 * frame));

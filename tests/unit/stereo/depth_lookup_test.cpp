@@ -4,6 +4,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <vector>
+
 #include "stereo/matcher.h"
 #include "unit/stereo/test_rig.h"
 
@@ -80,6 +82,28 @@ TEST_F(DepthLookupTest, BandDisparityKeepsSubPixelValuesAndFollowsTheSegment) {
   ASSERT_TRUE(band);
   EXPECT_DOUBLE_EQ(*band, 6.5);
   EXPECT_FALSE(lookup.band_disparity({200, 50}, {200, 89}, 0.5).has_value());  // off the mask
+}
+
+TEST_F(DepthLookupTest, ALentScratchBufferGivesTheSameBandAndOutlivesTheLookup) {
+  // Issue 7: the pipeline constructs a lookup per person per frame; the buffer it lends keeps its capacity.
+  cv::Mat mask = cv::Mat::zeros(240, 320, CV_8UC1);
+  mask(cv::Rect(100, 50, 21, 40)).setTo(255);
+  disparity16_(cv::Rect(100, 50, 21, 40)).setTo(8 * kDisparityScale);
+  disparity16_(cv::Rect(100, 50, 2, 40)).setTo(2 * kDisparityScale);
+  const DepthLookup own(disparity16_, geometry_, options_, mask);
+  const std::optional<double> expected = own.band_disparity({110, 55}, {110, 85}, 1.0);
+  ASSERT_TRUE(expected);
+  std::vector<short> scratch;
+  {
+    const DepthLookup first_frame(disparity16_, geometry_, options_, mask, &scratch);
+    EXPECT_EQ(first_frame.band_disparity({110, 55}, {110, 85}, 1.0), expected);
+  }
+  ASSERT_GT(scratch.capacity(), 0u);
+  const short* data = scratch.data();
+  const DepthLookup next_frame(disparity16_, geometry_, options_, mask, &scratch);
+  EXPECT_EQ(next_frame.band_disparity({110, 55}, {110, 85}, 1.0), expected);
+  EXPECT_EQ(next_frame.band_disparity({105, 50}, {105, 89}, 0.5), own.band_disparity({105, 50}, {105, 89}, 0.5));
+  EXPECT_EQ(scratch.data(), data);  // not reallocated
 }
 
 TEST_F(DepthLookupTest, NothingNearbyFailsAndIsCounted) {
