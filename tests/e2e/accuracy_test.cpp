@@ -46,21 +46,21 @@ constexpr Bounds kIssue6 = {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 
 const std::map<std::string, Bounds>& scenario_bounds() {
   static const std::map<std::string, Bounds> bounds = {
       // walk-left-right (on 2026-12-13) head: issue 6 target 2.9; measured 3.39; neck: issue 6 target 2.7;
-      // measured 3.06; waist: issue 6 target 2.8; measured 4.55; hips: issue 6 target 3.7; measured 4.74; feet: issue 6
+      // measured 3.06; waist: issue 6 target 2.8; measured 3.72; hips: issue 6 target 3.7; measured 3.96; feet: issue 6
       // target 7.0; measured 9.43; feet_lr: issue 6 target 8.0; measured 9.49; knees: issue 6 target 6.0;
-      // measured 10.47; shoulders: issue 6 target 5.0; measured 5.37; hands: issue 6 target 10.0; measured 11.57;
-      // mm_core: issue 6 target 60.0; measured 128.0; mm_feet: issue 6 target 90.0; measured 159.0; swap: issue 6
+      // measured 10.48; shoulders: issue 6 target 5.0; measured 5.37; hands: issue 6 target 10.0; measured 11.57;
+      // mm_core: issue 6 target 60.0; measured 123.0; mm_feet: issue 6 target 90.0; measured 159.0; swap: issue 6
       // target 0.03; measured 0.038; detect: issue 6 target 0.95; measured 0.78; outliers: issue 6 target 0.01;
-      // measured 0.372; speed: issue 6 target 0.05; measured 0.231.
-      {"walk-left-right", {3.9, 3.6, 5.2, 5.5, 10.7, 10.8, 11.9, 6.2, 13.1, 146.0, 181.0, 0.09, 0.74, 0.44, 0.27}},
+      // measured 0.372; speed: issue 6 target 0.05; measured 0.233.
+      {"walk-left-right", {3.9, 3.6, 4.3, 4.6, 10.7, 10.8, 11.9, 6.2, 13.1, 140.0, 181.0, 0.09, 0.74, 0.44, 0.27}},
       // walk-right-left (on 2026-12-13) head: issue 6 target 2.9; measured 3.82; neck: issue 6 target 2.7;
-      // measured 3.6; waist: issue 6 target 2.8; measured 5.39; hips: issue 6 target 3.7; measured 5.93; feet: issue 6
+      // measured 3.6; waist: issue 6 target 2.8; measured 4.44; hips: issue 6 target 3.7; measured 5.1; feet: issue 6
       // target 7.0; measured 9.55; feet_lr: issue 6 target 8.0; measured 13.64; knees: issue 6 target 6.0;
-      // measured 12.19; shoulders: issue 6 target 5.0; measured 5.99; hands: issue 6 target 10.0; measured 15.22;
-      // mm_core: issue 6 target 60.0; measured 144.0; mm_feet: issue 6 target 90.0; measured 161.0; swap: issue 6
+      // measured 12.26; shoulders: issue 6 target 5.0; measured 5.99; hands: issue 6 target 10.0; measured 15.22;
+      // mm_core: issue 6 target 60.0; measured 134.0; mm_feet: issue 6 target 90.0; measured 161.0; swap: issue 6
       // target 0.03; measured 0.184; detect: issue 6 target 0.95; measured 0.886; outliers: issue 6 target 0.01;
-      // measured 0.5; speed: issue 6 target 0.05; measured 0.226.
-      {"walk-right-left", {4.4, 4.2, 6.2, 6.8, 10.8, 15.4, 13.8, 6.9, 17.2, 164.0, 183.0, 0.24, 0.84, 0.57, 0.26}},
+      // measured 0.5; speed: issue 6 target 0.05; measured 0.225.
+      {"walk-right-left", {4.4, 4.2, 5.1, 5.9, 10.8, 15.4, 13.9, 6.9, 17.2, 153.0, 183.0, 0.24, 0.84, 0.57, 0.26}},
       // walk-toward (on 2026-12-13) head: issue 6 target 2.9; measured 5.21; neck: issue 6 target 2.7; measured 3.63;
       // hips: issue 6 target 3.7; measured 5.25; feet: issue 6 target 7.0; measured 10.48; feet_lr: issue 6 target 8.0;
       // measured 10.49; knees: issue 6 target 6.0; measured 10.02; mm_core: issue 6 target 60.0; measured 119.0;
@@ -75,56 +75,56 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // speed: issue 6 target 0.05; measured 0.143.
       {"walk-away", {6.4, 4.7, 2.8, 6.0, 10.1, 10.8, 11.3, 6.2, 10.0, 155.0, 337.0, 0.1, 0.87, 0.19, 0.17}},
       // walk-diagonal (on 2026-12-13) head: issue 6 target 2.9; measured 3.75; neck: issue 6 target 2.7; measured 3.32;
-      // waist: issue 6 target 2.8; measured 5.27; hips: issue 6 target 3.7; measured 5.73; feet: issue 6 target 7.0;
-      // measured 9.14; feet_lr: issue 6 target 8.0; measured 10.35; knees: issue 6 target 6.0; measured 9.93; hands:
-      // issue 6 target 10.0; measured 24.16; mm_core: issue 6 target 60.0; measured 131.0; mm_feet: issue 6
+      // waist: issue 6 target 2.8; measured 5.03; hips: issue 6 target 3.7; measured 5.54; feet: issue 6 target 7.0;
+      // measured 9.14; feet_lr: issue 6 target 8.0; measured 10.35; knees: issue 6 target 6.0; measured 9.98; hands:
+      // issue 6 target 10.0; measured 24.16; mm_core: issue 6 target 60.0; measured 126.0; mm_feet: issue 6
       // target 90.0; measured 238.0; swap: issue 6 target 0.03; measured 0.234; detect: issue 6 target 0.95; measured
-      // 0.912; outliers: issue 6 target 0.01; measured 0.83; speed: issue 6 target 0.05; measured 0.306.
-      {"walk-diagonal", {4.3, 3.9, 6.1, 6.6, 10.4, 11.7, 11.3, 5.0, 27.2, 149.0, 269.0, 0.29, 0.87, 0.89, 0.35}},
-      // turn (on 2026-12-13) head: issue 6 target 2.9; measured 3.44; neck: issue 6 target 2.7; measured 2.99; waist:
-      // issue 6 target 2.8; measured 4.69; hips: issue 6 target 3.7; measured 5.16; feet: issue 6 target 7.0;
+      // 0.912; outliers: issue 6 target 0.01; measured 0.83; speed: issue 6 target 0.05; measured 0.307.
+      {"walk-diagonal", {4.3, 3.9, 5.8, 6.4, 10.4, 11.7, 11.3, 5.0, 27.2, 144.0, 269.0, 0.29, 0.87, 0.89, 0.35}},
+      // turn (on 2026-12-13) head: issue 6 target 2.9; measured 3.44; neck: issue 6 target 2.7; measured 3.02; waist:
+      // issue 6 target 2.8; measured 4.1; hips: issue 6 target 3.7; measured 4.6; feet: issue 6 target 7.0;
       // measured 9.65; feet_lr: issue 6 target 8.0; measured 10.68; knees: issue 6 target 6.0; measured 10.11; hands:
-      // issue 6 target 10.0; measured 11.59; mm_core: issue 6 target 60.0; measured 134.0; mm_feet: issue 6
+      // issue 6 target 10.0; measured 11.59; mm_core: issue 6 target 60.0; measured 132.0; mm_feet: issue 6
       // target 90.0; measured 200.0; swap: issue 6 target 0.03; measured 0.112; detect: issue 6 target 0.95; measured
-      // 0.902; outliers: issue 6 target 0.01; measured 0.399; speed: issue 6 target 0.05; measured 0.236.
-      {"turn", {4.0, 3.5, 5.4, 5.9, 11.0, 12.1, 11.5, 5.0, 13.1, 153.0, 227.0, 0.17, 0.86, 0.46, 0.27}},
-      // stand-wave (on 2026-12-13) head: issue 6 target 2.9; measured 3.12; waist: issue 6 target 2.8; measured 4.83;
-      // hips: issue 6 target 3.7; measured 6.08; feet: issue 6 target 7.0; measured 9.69; feet_lr: issue 6 target 8.0;
+      // 0.902; outliers: issue 6 target 0.01; measured 0.399; speed: issue 6 target 0.05; measured 0.242.
+      {"turn", {4.0, 3.5, 4.7, 5.3, 11.0, 12.1, 11.5, 5.0, 13.1, 150.0, 227.0, 0.17, 0.86, 0.46, 0.28}},
+      // stand-wave (on 2026-12-13) head: issue 6 target 2.9; measured 3.12; waist: issue 6 target 2.8; measured 4.9;
+      // hips: issue 6 target 3.7; measured 6.13; feet: issue 6 target 7.0; measured 9.69; feet_lr: issue 6 target 8.0;
       // measured 10.22; knees: issue 6 target 6.0; measured 16.97; shoulders: issue 6 target 5.0; measured 5.39; hands:
-      // issue 6 target 10.0; measured 35.34; mm_core: issue 6 target 60.0; measured 92.0; mm_feet: issue 6 target 90.0;
+      // issue 6 target 10.0; measured 35.34; mm_core: issue 6 target 60.0; measured 93.0; mm_feet: issue 6 target 90.0;
       // measured 141.0; swap: issue 6 target 0.03; measured 0.048; detect: issue 6 target 0.95; measured 0.794;
       // outliers: issue 6 target 0.01; measured 0.829.
-      {"stand-wave", {3.6, 2.7, 5.6, 7.0, 11.0, 11.6, 19.2, 6.2, 39.7, 106.0, 160.0, 0.1, 0.75, 0.89, 0.05}},
+      {"stand-wave", {3.6, 2.7, 5.6, 7.0, 11.0, 11.6, 19.2, 6.2, 39.7, 107.0, 160.0, 0.1, 0.75, 0.89, 0.05}},
       // clutter (on 2026-12-13) head: issue 6 target 2.9; measured 3.34; neck: issue 6 target 2.7; measured 3.15;
-      // waist: issue 6 target 2.8; measured 4.98; hips: issue 6 target 3.7; measured 5.16; feet: issue 6 target 7.0;
-      // measured 9.84; feet_lr: issue 6 target 8.0; measured 9.89; knees: issue 6 target 6.0; measured 10.83;
-      // shoulders: issue 6 target 5.0; measured 5.52; hands: issue 6 target 10.0; measured 11.94; mm_core: issue 6
-      // target 60.0; measured 130.0; mm_feet: issue 6 target 90.0; measured 162.0; detect: issue 6 target 0.95;
-      // measured 0.78; outliers: issue 6 target 0.01; measured 0.384; speed: issue 6 target 0.05; measured 0.231.
-      {"clutter", {3.9, 3.7, 5.7, 5.9, 11.2, 11.2, 12.3, 6.3, 13.5, 148.0, 184.0, 0.03, 0.74, 0.45, 0.27}},
-      // tour (on 2026-12-13) head: issue 6 target 2.9; measured 4.91; neck: issue 6 target 2.7; measured 3.99; waist:
-      // issue 6 target 2.8; measured 4.59; hips: issue 6 target 3.7; measured 5.86; feet: issue 6 target 7.0;
-      // measured 9.67; feet_lr: issue 6 target 8.0; measured 11.26; knees: issue 6 target 6.0; measured 10.44;
-      // shoulders: issue 6 target 5.0; measured 5.79; hands: issue 6 target 10.0; measured 13.9; mm_core: issue 6
-      // target 60.0; measured 143.0; mm_feet: issue 6 target 90.0; measured 229.0; swap: issue 6 target 0.03; measured
+      // waist: issue 6 target 2.8; measured 4.21; hips: issue 6 target 3.7; measured 4.46; feet: issue 6 target 7.0;
+      // measured 9.84; feet_lr: issue 6 target 8.0; measured 9.89; knees: issue 6 target 6.0; measured 10.8; shoulders:
+      // issue 6 target 5.0; measured 5.52; hands: issue 6 target 10.0; measured 11.94; mm_core: issue 6 target 60.0;
+      // measured 124.0; mm_feet: issue 6 target 90.0; measured 162.0; detect: issue 6 target 0.95; measured 0.78;
+      // outliers: issue 6 target 0.01; measured 0.384; speed: issue 6 target 0.05; measured 0.231.
+      {"clutter", {3.9, 3.7, 4.9, 5.1, 11.2, 11.2, 12.2, 6.3, 13.5, 141.0, 184.0, 0.03, 0.74, 0.45, 0.27}},
+      // tour (on 2026-12-13) head: issue 6 target 2.9; measured 4.91; neck: issue 6 target 2.7; measured 4.0; waist:
+      // issue 6 target 2.8; measured 4.23; hips: issue 6 target 3.7; measured 5.55; feet: issue 6 target 7.0;
+      // measured 9.67; feet_lr: issue 6 target 8.0; measured 11.26; knees: issue 6 target 6.0; measured 10.43;
+      // shoulders: issue 6 target 5.0; measured 5.77; hands: issue 6 target 10.0; measured 13.83; mm_core: issue 6
+      // target 60.0; measured 139.0; mm_feet: issue 6 target 90.0; measured 229.0; swap: issue 6 target 0.03; measured
       // 0.166; detect: issue 6 target 0.95; measured 0.866; outliers: issue 6 target 0.01; measured 0.413; speed: issue
-      // 6 target 0.05; measured 0.194.
-      {"tour", {5.6, 4.6, 5.3, 6.7, 11.0, 12.8, 11.8, 6.6, 15.7, 163.0, 259.0, 0.22, 0.82, 0.48, 0.23}},
-      // shadow (on 2026-12-13) head: issue 6 target 2.9; measured 3.08; waist: issue 6 target 2.8; measured 3.95; hips:
-      // issue 6 target 3.7; measured 4.3; feet: issue 6 target 7.0; measured 8.69; feet_lr: issue 6 target 8.0;
-      // measured 8.92; knees: issue 6 target 6.0; measured 11.73; shoulders: issue 6 target 5.0; measured 5.83; hands:
-      // issue 6 target 10.0; measured 12.3; mm_core: issue 6 target 60.0; measured 124.0; mm_feet: issue 6 target 90.0;
-      // measured 151.0; swap: issue 6 target 0.03; measured 0.038; detect: issue 6 target 0.95; measured 0.756;
-      // outliers: issue 6 target 0.01; measured 0.378; speed: issue 6 target 0.05; measured 0.214.
-      {"shadow", {3.6, 2.7, 4.6, 5.0, 9.9, 10.1, 13.3, 6.7, 13.9, 141.0, 172.0, 0.09, 0.71, 0.44, 0.25}},
-      // near-wall (on 2026-12-13) head: issue 6 target 2.9; measured 5.48; neck: issue 6 target 2.7; measured 7.93;
-      // waist: issue 6 target 2.8; measured 26.16; hips: issue 6 target 3.7; measured 17.09; feet: issue 6 target 7.0;
-      // measured 26.77; feet_lr: issue 6 target 8.0; measured 34.11; knees: issue 6 target 6.0; measured 27.14;
-      // shoulders: issue 6 target 5.0; measured 9.58; hands: issue 6 target 10.0; measured 25.81; mm_core: issue 6
-      // target 60.0; measured 421.0; mm_feet: issue 6 target 90.0; measured 428.0; swap: issue 6 target 0.03; measured
-      // 0.581; detect: issue 6 target 0.95; measured 0.63; outliers: issue 6 target 0.01; measured 0.945; speed: issue
-      // 6 target 0.05; measured 0.344.
-      {"near-wall", {6.3, 9.0, 29.4, 19.3, 30.1, 38.4, 30.5, 10.9, 29.1, 474.0, 482.0, 0.64, 0.59, 1.0, 0.39}},
+      // 6 target 0.05; measured 0.198.
+      {"tour", {5.6, 4.6, 4.9, 6.4, 11.0, 12.8, 11.8, 6.6, 15.6, 158.0, 259.0, 0.22, 0.82, 0.48, 0.23}},
+      // shadow (on 2026-12-13) head: issue 6 target 2.9; measured 3.08; waist: issue 6 target 2.8; measured 2.89; feet:
+      // issue 6 target 7.0; measured 8.69; feet_lr: issue 6 target 8.0; measured 8.92; knees: issue 6 target 6.0;
+      // measured 11.72; shoulders: issue 6 target 5.0; measured 5.83; hands: issue 6 target 10.0; measured 12.3;
+      // mm_core: issue 6 target 60.0; measured 117.0; mm_feet: issue 6 target 90.0; measured 151.0; swap: issue 6
+      // target 0.03; measured 0.038; detect: issue 6 target 0.95; measured 0.756; outliers: issue 6 target 0.01;
+      // measured 0.378; speed: issue 6 target 0.05; measured 0.222.
+      {"shadow", {3.6, 2.7, 3.4, 3.7, 9.9, 10.1, 13.3, 6.7, 13.9, 134.0, 172.0, 0.09, 0.71, 0.44, 0.26}},
+      // near-wall (on 2026-12-13) head: issue 6 target 2.9; measured 5.49; neck: issue 6 target 2.7; measured 7.94;
+      // waist: issue 6 target 2.8; measured 25.53; hips: issue 6 target 3.7; measured 16.92; feet: issue 6 target 7.0;
+      // measured 26.87; feet_lr: issue 6 target 8.0; measured 34.15; knees: issue 6 target 6.0; measured 26.77;
+      // shoulders: issue 6 target 5.0; measured 9.57; hands: issue 6 target 10.0; measured 25.79; mm_core: issue 6
+      // target 60.0; measured 416.0; mm_feet: issue 6 target 90.0; measured 430.0; swap: issue 6 target 0.03; measured
+      // 0.586; detect: issue 6 target 0.95; measured 0.643; outliers: issue 6 target 0.01; measured 0.945; speed: issue
+      // 6 target 0.05; measured 0.385.
+      {"near-wall", {6.3, 9.0, 28.7, 19.1, 30.2, 38.4, 30.1, 10.9, 29.0, 468.0, 484.0, 0.64, 0.6, 1.0, 0.44}},
   };
   return bounds;
 }

@@ -357,6 +357,16 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
     }
   }
 
+  // The trunk's forward lean puts the centre of mass ahead of the pelvis in side views: the waist and the hips
+  // move back. Only the reported joints: the head, feet and limbs were found from the silhouette's own centroid.
+  const bool lateral = direction == core::Direction::kLeftToRight || direction == core::Direction::kRightToLeft;
+  if (lateral && level >= 2) {
+    const double behind = direction == core::Direction::kLeftToRight ? -1.0 : 1.0;
+    for (const Keypoint k : {Keypoint::kWaist, Keypoint::kHipLeft, Keypoint::kHipRight}) {
+      at[static_cast<std::size_t>(core::index_of(k))].x += behind * options_.waist_lean_ratio * body.height_px;
+    }
+  }
+
   skeleton.model_level = level;
   const auto point = [&at](Keypoint k) { return at[static_cast<std::size_t>(core::index_of(k))]; };
   std::optional<JointDepth> body_parts;

@@ -41,6 +41,9 @@ struct PoseOptions {
   // lower body); when walking parallel to the camera the waist is raised along the axis by this fraction of
   // the body height (0 = the report's centre of mass everywhere).
   double waist_offset_ratio = 0.05;
+  // Walking parallel to the camera the trunk leans forward, which puts the silhouette's centre of mass ahead of
+  // the pelvis: the waist is moved back against the walking direction by this fraction of the body height.
+  double waist_lean_ratio = 0.02;
   double hip_inward_ratio = 0.5;           // hips moved inward from the silhouette edge, fraction of half width
   double hip_inward_ratio_lateral = 0.85;  // the same when walking parallel to the camera (side view)
   double joint_depth_offset_m = 0.08;      // joints lie behind the surface the camera sees: pushed back along the ray

@@ -117,6 +117,7 @@ TEST_F(PoseFixture, WaistOffsetRaisesTheCentreOfMassAlongTheBodyInSideViews) {
   const cv::Mat mask = test::draw_stick_figure();
   PoseOptions options;
   options.waist_offset_ratio = 0.05;
+  options.waist_lean_ratio = 0.0;
   const core::Skeleton s = estimate(mask, options, Direction::kLeftToRight);
   ASSERT_EQ(s.model_level, 5);
   const cv::Moments m = cv::moments(mask, true);
@@ -128,6 +129,33 @@ TEST_F(PoseFixture, WaistOffsetRaisesTheCentreOfMassAlongTheBodyInSideViews) {
   // Level 1 keeps the report's centre of mass: there is no axis to raise it along.
   options.model_level = 1;
   EXPECT_NEAR(estimate(mask, options, Direction::kLeftToRight)[Keypoint::kWaist].pixel.y, m.m01 / m.m00, 1e-6);
+}
+
+TEST_F(PoseFixture, WaistAndHipsMoveBackAgainstTheWalkingDirectionInSideViews) {
+  // The trunk's forward lean puts the centre of mass ahead of the pelvis: waist and hips move back by
+  // waist_lean_ratio of the height, against the direction of travel, and nothing else moves.
+  const cv::Mat mask = test::draw_stick_figure();
+  PoseOptions upright;
+  upright.waist_lean_ratio = 0.0;
+  PoseOptions leaning;
+  leaning.waist_lean_ratio = 0.02;
+  const double height_px = 199 - test::StickFigure{}.top() + 1;
+  for (const Direction direction : {Direction::kLeftToRight, Direction::kRightToLeft}) {
+    SCOPED_TRACE(static_cast<int>(direction));
+    const core::Skeleton a = estimate(mask, upright, direction), b = estimate(mask, leaning, direction);
+    ASSERT_EQ(b.model_level, 5);
+    const double back = direction == Direction::kLeftToRight ? -1.0 : 1.0;
+    for (const Keypoint k : {Keypoint::kWaist, Keypoint::kHipLeft, Keypoint::kHipRight}) {
+      EXPECT_NEAR(b[k].pixel.x - a[k].pixel.x, back * 0.02 * height_px, 0.01) << core::index_of(k);  // axis extent
+      EXPECT_DOUBLE_EQ(b[k].pixel.y, a[k].pixel.y);
+    }
+    for (const Keypoint k : {Keypoint::kHead, Keypoint::kNeck, Keypoint::kFootLeft, Keypoint::kFootRight}) {
+      EXPECT_EQ(b[k].pixel, a[k].pixel) << core::index_of(k);
+    }
+  }
+  // Facing or backing the camera there is no lean across the image.
+  EXPECT_EQ(estimate(mask, leaning, Direction::kBackToFront)[Keypoint::kWaist].pixel,
+            estimate(mask, upright, Direction::kBackToFront)[Keypoint::kWaist].pixel);
 }
 
 TEST_F(PoseFixture, FeetOfAStickFigureAreAtItsFeet) {
