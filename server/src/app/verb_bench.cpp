@@ -4,7 +4,6 @@
 // and full-frame StereoBM with the same parameters), measured in the same single-threaded pass on the same
 // frames, so that the ratio of the two holds under any machine load; the latency of a frame (decoding started
 // to result) with all cores; and the resident memory. Speed is measured here, not in tests.
-#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -18,6 +17,7 @@
 #include "app/verbs.h"
 #include "capture/recording_format.h"
 #include "capture/recording_source.h"
+#include "core/opencv_threads.h"
 #include "pipeline/frame_pipeline.h"
 #include "pipeline/offline_runner.h"
 #include "stereo/calibration.h"
@@ -132,32 +132,25 @@ struct SinglePass {
 
 // One core: each frame is decoded once, then run through the pipeline and through the floor design.
 SinglePass run_single(const BenchArgs& args, const pipeline::Config& config) {
-  const int previous_threads = cv::getNumThreads();
-  cv::setNumThreads(1);
+  const core::OpenCvThreads single_thread(1);
   capture::RecordingSource source(args.recording, {capture::DecodeMode::kGray, false, config.stereo.process_size()});
   const stereo::StereoCalibration calibration =
       stereo::load_calibration(capture::RecordingPaths{args.recording}.calibration());
   pipeline::FramePipeline pipeline(config, calibration);
   FloorDesign floor(calibration, pipeline.geometry().image_size, pipeline.config().stereo);  // same range
   SinglePass pass;
-  try {
-    while (args.frames <= 0 || static_cast<std::int64_t>(pass.pipeline_ms.size()) < args.frames) {
-      const auto decode_start = Clock::now();
-      std::optional<core::StereoFrame> frame = source.next();
-      if (!frame) break;
-      const double decode_ms = ms_since(decode_start);
-      const auto start = Clock::now();
-      pipeline.process(*frame);
-      const double total_ms = decode_ms + ms_since(start);
-      pass.samples.add(pipeline.last_times(), decode_ms, total_ms);
-      pass.pipeline_ms.push_back(total_ms);
-      pass.floor_ms.push_back(decode_ms + floor.run_ms(*frame));
-    }
-  } catch (...) {
-    cv::setNumThreads(previous_threads);
-    throw;
+  while (args.frames <= 0 || static_cast<std::int64_t>(pass.pipeline_ms.size()) < args.frames) {
+    const auto decode_start = Clock::now();
+    std::optional<core::StereoFrame> frame = source.next();
+    if (!frame) break;
+    const double decode_ms = ms_since(decode_start);
+    const auto start = Clock::now();
+    pipeline.process(*frame);
+    const double total_ms = decode_ms + ms_since(start);
+    pass.samples.add(pipeline.last_times(), decode_ms, total_ms);
+    pass.pipeline_ms.push_back(total_ms);
+    pass.floor_ms.push_back(decode_ms + floor.run_ms(*frame));
   }
-  cv::setNumThreads(previous_threads);
   return pass;
 }
 

@@ -18,6 +18,8 @@ inline constexpr std::array<std::string_view, 5> kDirectionNames = {"stationary"
                                                                     "left_to_right", "right_to_left"};
 
 constexpr std::string_view name_of(Direction d) { return kDirectionNames[static_cast<std::size_t>(d)]; }
+// Walking parallel to the image plane (the camera sees the person from the side).
+constexpr bool is_lateral(Direction d) { return d == Direction::kLeftToRight || d == Direction::kRightToLeft; }
 std::optional<Direction> direction_from_name(std::string_view name);
 
 }  // namespace smc::core

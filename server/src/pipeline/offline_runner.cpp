@@ -1,13 +1,12 @@
 #include "pipeline/offline_runner.h"
 
-#include <opencv2/core/utility.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <exception>
 #include <thread>
 
 #include "capture/recording_source.h"
+#include "core/opencv_threads.h"
 #include "pipeline/bounded_queue.h"
 #include "stereo/calibration.h"
 
@@ -25,18 +24,6 @@ struct DecodedFrame {
 double ms_since(Clock::time_point since) {
   return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
 }
-
-// Restores OpenCV's thread count when a run ends, whatever way it ends.
-class OpenCvThreads {
- public:
-  explicit OpenCvThreads(int threads) : previous_(cv::getNumThreads()) { cv::setNumThreads(threads); }
-  ~OpenCvThreads() { cv::setNumThreads(previous_); }
-  OpenCvThreads(const OpenCvThreads&) = delete;
-  OpenCvThreads& operator=(const OpenCvThreads&) = delete;
-
- private:
-  int previous_;
-};
 
 std::optional<DecodedFrame> decode_next(capture::RecordingSource& source) {
   const auto start = Clock::now();
@@ -67,7 +54,7 @@ OfflineStats process_recording(const std::filesystem::path& recording, const Con
   }
   FramePipeline pipeline(config, calibration);
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  const OpenCvThreads opencv_threads(threads);
+  const core::OpenCvThreads opencv_threads(threads);  // restored when the run ends, whatever way it ends
   OfflineStats stats;
   const auto start = Clock::now();
 

@@ -13,7 +13,6 @@ constexpr double kSpeedHysteresis = 0.2;    // leave stationary above 1.2x the t
 constexpr double kAxisHysteresis = 1.3;     // the other axis must win by 30 % to change the class
 constexpr double kMinWindowFraction = 0.5;  // classify once the track spans half the window
 
-bool is_lateral(Direction d) { return d == Direction::kLeftToRight || d == Direction::kRightToLeft; }
 bool is_depthwise(Direction d) { return d == Direction::kFrontToBack || d == Direction::kBackToFront; }
 
 }  // namespace
@@ -47,7 +46,7 @@ core::Direction DirectionClassifier::update(const cv::Point3d& com_m, double tim
   // The larger of the two displacements decides (report 3.4); the current axis keeps a margin.
   const double ax = std::abs(delta.x), az = std::abs(delta.z);
   bool lateral = ax > az;
-  if (is_lateral(current_) && az < kAxisHysteresis * ax) lateral = true;
+  if (core::is_lateral(current_) && az < kAxisHysteresis * ax) lateral = true;
   if (is_depthwise(current_) && ax < kAxisHysteresis * az) lateral = false;
   if (lateral) {
     current_ = delta.x > 0 ? Direction::kLeftToRight : Direction::kRightToLeft;

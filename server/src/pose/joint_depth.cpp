@@ -8,8 +8,6 @@ namespace {
 
 using core::Keypoint;
 
-bool lateral(core::Direction d) { return d == core::Direction::kLeftToRight || d == core::Direction::kRightToLeft; }
-
 // A point of the rectified left frame at pixel with depth z (eq. 2.3 through the disparity of that depth).
 cv::Point3d at_depth(const stereo::RectifiedGeometry& geometry, const cv::Point2d& pixel, double depth_m) {
   return geometry.reproject(pixel, geometry.disparity_at_depth(depth_m));
@@ -20,7 +18,7 @@ cv::Point3d at_depth(const stereo::RectifiedGeometry& geometry, const cv::Point2
 double frontal_fraction(const TrunkInputs& trunk) {
   // Without a heading the movement direction tells front view (or standing) from side view.
   if (trunk.heading_xz) return std::abs(trunk.heading_xz->y);
-  return lateral(trunk.direction) ? 0.0 : 1.0;
+  return core::is_lateral(trunk.direction) ? 0.0 : 1.0;
 }
 
 double trunk_centre_offset_m(const PoseOptions& options, const TrunkInputs& trunk) {

@@ -69,7 +69,7 @@ int left_candidate(core::Direction direction, int farther) {
 }
 
 SideVote side_vote(core::Direction direction, double disparity_difference_px, double separation_px, double height_px) {
-  const bool lateral = direction == core::Direction::kLeftToRight || direction == core::Direction::kRightToLeft;
+  const bool lateral = core::is_lateral(direction);
   SideVote vote;
   if (lateral) {
     if (!std::isfinite(disparity_difference_px) || std::abs(disparity_difference_px) < kMinDisparityDifferencePx) {

@@ -150,7 +150,7 @@ std::optional<Pair> find_feet(const Body& body, const PoseOptions& options) {
 // Seen from the side (walking parallel to the camera) both hip joints lie near the middle of the body's
 // width; seen from the front they lie about a quarter of the width in from each edge.
 double hip_inward_ratio(const PoseOptions& options, core::Direction direction) {
-  const bool lateral = direction == core::Direction::kLeftToRight || direction == core::Direction::kRightToLeft;
+  const bool lateral = core::is_lateral(direction);
   return lateral ? options.hip_inward_ratio_lateral : options.hip_inward_ratio;
 }
 
@@ -178,7 +178,7 @@ std::optional<Pair> find_hips(const Body& body, const PoseOptions& options, core
 // blends into the floor, the shin above it does not.
 Pair left_right(const Pair& candidates, const stereo::DepthLookup& depth, core::Direction direction, double height_px,
                 const Body& body, double raise_ratio, SideKeeper* keeper, const std::optional<cv::Point2d>& heading) {
-  bool lateral = direction == core::Direction::kLeftToRight || direction == core::Direction::kRightToLeft;
+  bool lateral = core::is_lateral(direction);
   const int radius_px = std::max(2, static_cast<int>(std::lround(kSideDepthRadiusRatio * height_px)));
   std::array<std::optional<double>, 2> d;
   std::array<cv::Point2d, 2> at;
@@ -261,6 +261,7 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   if (body.regions.whole.area_px <= 0) return skeleton;
   body.com = body.regions.whole.centroid;  // the waist (report 3.4, "Centre of Mass")
   body.height_px = bbox.height;
+  const bool lateral = core::is_lateral(direction);
 
   const int max_level = options_.model_level == 0 ? core::kMaxModelLevel : options_.model_level;
   std::array<cv::Point2d, core::kKeypointCount> at{};
@@ -288,7 +289,6 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
       // Only in side views: there the spread legs put the centroid below the hips; seen from the front the
       // centroid is at hip height already.
       const core::PrincipalAxis lower = principal_axis(body.regions.lower);
-      const bool lateral = direction == core::Direction::kLeftToRight || direction == core::Direction::kRightToLeft;
       const double offset_ratio = lateral ? options_.waist_offset_ratio : 0.0;
       body.com += body_up({&lower, &body.axis}, options_.min_elongation) * (offset_ratio * body.height_px);
       set(Keypoint::kWaist, body.com);
@@ -339,13 +339,12 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   // auto stays at level 5 until the limbs are reliable (tests/e2e/accuracy_test.cpp measures them).
   if (options_.model_level >= 6 && level == 5) {
     const auto point = [&at](Keypoint k) { return at[static_cast<std::size_t>(core::index_of(k))]; };
-    const LimbInputs limb_inputs{
-        point(Keypoint::kWaist),
-        point(Keypoint::kNeck),
-        {point(Keypoint::kHipLeft), point(Keypoint::kHipRight)},
-        {point(Keypoint::kFootLeft), point(Keypoint::kFootRight)},
-        body.height_px,
-        direction == core::Direction::kLeftToRight || direction == core::Direction::kRightToLeft};
+    const LimbInputs limb_inputs{point(Keypoint::kWaist),
+                                 point(Keypoint::kNeck),
+                                 {point(Keypoint::kHipLeft), point(Keypoint::kHipRight)},
+                                 {point(Keypoint::kFootLeft), point(Keypoint::kFootRight)},
+                                 body.height_px,
+                                 lateral};
     if (const std::optional<Limbs> limbs = find_limbs(person.mask, limb_inputs, LimbOptions{})) {
       set(Keypoint::kKneeLeft, limbs->knees[0]);
       set(Keypoint::kKneeRight, limbs->knees[1]);
@@ -359,7 +358,6 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
 
   // The trunk's forward lean puts the centre of mass ahead of the pelvis in side views: the waist and the hips
   // move back. Only the reported joints: the head, feet and limbs were found from the silhouette's own centroid.
-  const bool lateral = direction == core::Direction::kLeftToRight || direction == core::Direction::kRightToLeft;
   if (lateral && level >= 2) {
     const double behind = direction == core::Direction::kLeftToRight ? -1.0 : 1.0;
     for (const Keypoint k : {Keypoint::kWaist, Keypoint::kHipLeft, Keypoint::kHipRight}) {

@@ -29,8 +29,6 @@ class FloorPlane {
               int refresh_frames);
   bool valid() const { return valid_; }
   void reset();
-  // Whether the next update() fits, for region-of-interest stereo (issue 7).
-  bool fit_due(int refresh_frames) const { return !valid_ || frames_since_fit_ + 1 >= refresh_frames; }
   // The rows whose disparity the next update() reads (a band, or the whole lower part), else empty.
   cv::Rect due_region(int refresh_frames, cv::Size image) const;
   // The rows a fit samples: the lower part of the image, full width.

@@ -5,6 +5,7 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/opencv_threads.h"
 #include "stereo/matcher.h"
 #include "stereo/stereo_options.h"
 #include "unit/stereo/textured_pair.h"
@@ -14,18 +15,6 @@ namespace {
 
 void make_pair(cv::Size size, cv::Mat& left, cv::Mat& right) { test::make_textured_pair(size, 11, left, right); }
 
-// Sets OpenCV's thread count for a scope.
-class Threads {
- public:
-  explicit Threads(int n) : previous_(cv::getNumThreads()) { cv::setNumThreads(n); }
-  ~Threads() { cv::setNumThreads(previous_); }
-  Threads(const Threads&) = delete;
-  Threads& operator=(const Threads&) = delete;
-
- private:
-  int previous_;
-};
-
 TEST(BandStereo, TwoBandsGiveTheDisparitiesOfOneMatch) {
   const cv::Size size(640, 480);
   cv::Mat left, right;
@@ -33,7 +22,7 @@ TEST(BandStereo, TwoBandsGiveTheDisparitiesOfOneMatch) {
   StereoOptions whole_options;
   whole_options.band_split = false;
   Matcher whole(whole_options), banded(StereoOptions{});
-  const Threads threads(2);
+  const core::OpenCvThreads threads(2);
   for (const cv::Rect region : {cv::Rect(150, 60, 300, 360), cv::Rect(0, 0, 640, 480), cv::Rect(400, 97, 101, 203)}) {
     ASSERT_EQ(banded.bands_for(region, cv::getNumThreads()), Matcher::kBands) << region;
     cv::Mat expected(size, CV_16SC1, cv::Scalar(1234)), actual(size, CV_16SC1, cv::Scalar(1234));
