@@ -1,4 +1,5 @@
-// Live charts (uPlot) over a scrolling window of the last 30 s: speed and acceleration (report figure 4.14),
+// Live charts (uPlot) over a scrolling window of the last 30 s: speed (the report's 5-frame value and the walking
+// speed along the tracked path) and acceleration (report figure 4.14),
 // cyclic motion (figure 4.13) and the centre of mass x, y, z in the camera frame (figures 4.2-4.4). Every frame
 // adds a sample; the plots redraw a few times a second, from the animation loop, so charts never hold up the
 // 3D view. The x axis counts seconds back from the newest sample.
@@ -18,7 +19,7 @@ function yAxis(scale, label, side = 3) {
 }
 
 class LiveChart {
-  // series: [{label, stroke, scale}]; axes: y axes from yAxis().
+  // series: [{label, stroke, scale, width?}]; axes: y axes from yAxis().
   constructor(container, series, axes) {
     this.container = container;
     this.data = [[], ...series.map(() => [])];
@@ -38,7 +39,7 @@ class LiveChart {
       cursor: { show: false },
       scales: { x: { time: false, range: () => [this.latest - kWindowS, this.latest] } },
       axes: [xAxis, ...axes],
-      series: [{}, ...series.map((s) => ({ ...s, width: 1.5, points: { show: false }, spanGaps: false }))],
+      series: [{}, ...series.map((s) => ({ width: 1.5, ...s, points: { show: false }, spanGaps: false }))],
     }, this.data, container);
     this.resizeObserver = new ResizeObserver(() => {
       this.plot.setSize({ width: Math.max(50, container.clientWidth), height: Math.max(50, container.clientHeight) });
@@ -79,6 +80,7 @@ export class Charts {
   constructor({ motion, cyclic, com }) {
     this.motion = new LiveChart(motion, [
       { label: 'speed', stroke: '#4fa3ff', scale: 'mps' },
+      { label: 'walking speed', stroke: '#ffffff', width: 2, scale: 'mps' },
       { label: 'acceleration', stroke: '#ff8a3d', scale: 'mps2' },
     ], [yAxis('mps', 'speed (m/s)'), yAxis('mps2', 'accel. (m/s²)', 1)]);
     this.cyclic = new LiveChart(cyclic, [{ label: 'cyclic motion', stroke: '#5fd38d', scale: 'px' }],
@@ -96,7 +98,7 @@ export class Charts {
     const t = frame.captured_unix_ms / 1000;
     const metrics = frame.people[0]?.metrics;
     const com = metrics?.com;
-    this.motion.push(t, [metrics?.speed_mps, metrics?.accel_mps2]);
+    this.motion.push(t, [metrics?.speed_mps, metrics?.speed_filtered_mps, metrics?.accel_mps2]);
     this.cyclic.push(t, [metrics?.cyclic_area_px]);
     this.com.push(t, [com?.x, com?.y, com?.z]);
   }

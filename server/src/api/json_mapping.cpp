@@ -133,6 +133,8 @@ json person_json(const core::PersonResult& person) {
        {{"com", com},
         {"speed_mps", number(m.speed_mps)},
         {"accel_mps2", number(m.accel_mps2)},
+        {"speed_filtered_mps", number(m.speed_filtered_mps)},
+        {"accel_filtered_mps2", number(m.accel_filtered_mps2)},
         {"cyclic_area_px", number(m.cyclic_area_px)},
         {"mask_area_px", person.mask_area_px}}},
       {"boxes",

@@ -8,7 +8,8 @@ namespace smc::metrics {
 MetricsTracker::MetricsTracker(const MetricsOptions& options)
     : options_(options),
       kinematics_(options.speed_window_frames, options.max_gap_s),
-      filtered_kinematics_(options.speed_window_frames, options.max_gap_s, options.max_filtered_step_speed_mps) {
+      filtered_kinematics_(options.filtered_speed_window_s, options.max_gap_s, options.max_filtered_step_speed_mps,
+                           options.speed_window_frames) {
   const std::vector<std::string> errors = options.validate();
   SMC_CHECK(errors.empty(), errors.front());
 }

@@ -1,8 +1,9 @@
 // Performance measurements of report 3.5 for one person: principal axes of the whole, upper and lower
 // body, axis-aligned and principal-axis-aligned 2D boxes of each, a 3D box, cyclic motion (eq. 3.10),
 // speed over a 5-frame window (eq. 3.11-3.14, in m/s from the timestamps) and acceleration (eq. 3.15, m/s^2),
-// both raw (from the measured centre of mass, as the report) and filtered (the same formulas over the tracked,
-// Kalman-filtered centre of mass of pose/joint_tracker.h, when tracking runs).
+// both raw (from the measured centre of mass, as the report) and filtered: the walking speed along the path of
+// the tracked, Kalman-filtered centre of mass (pose/joint_tracker.h) over the last filtered_speed_window_s
+// (metrics/path_speed.h), when tracking runs.
 // Thread-safety: not thread-safe (keeps the centre-of-mass history).
 #pragma once
 
@@ -12,6 +13,7 @@
 #include "core/result.h"
 #include "metrics/boxes.h"
 #include "metrics/motion.h"
+#include "metrics/path_speed.h"
 #include "segment/segmenter.h"
 #include "stereo/depth_lookup.h"
 
@@ -23,6 +25,8 @@ struct MetricsOptions {
   // A faster step of the filtered centre of mass is the tracker restarting at a new position (a re-entry, a
   // lost track), not motion: the filtered speed and acceleration start again. Well above a sprint.
   double max_filtered_step_speed_mps = 10.0;
+  // The filtered speed's window: two to three steps at a walk, so each step's swing of the centroid averages out.
+  double filtered_speed_window_s = 1.5;
 
   std::vector<std::string> validate() const;
 };
@@ -39,7 +43,7 @@ class MetricsTracker {
  private:
   MetricsOptions options_;
   SpeedEstimator kinematics_;
-  SpeedEstimator filtered_kinematics_;
+  PathSpeedEstimator filtered_kinematics_;
   Box3dEstimator box_3d_;
 };
 

@@ -104,6 +104,7 @@ void visit_fields(metrics::MetricsOptions& o, Visitor&& field) {
   field("speed_window_frames", o.speed_window_frames);
   field("max_gap_s", o.max_gap_s);
   field("max_filtered_step_speed_mps", o.max_filtered_step_speed_mps);
+  field("filtered_speed_window_s", o.filtered_speed_window_s);
 }
 
 template <typename Visitor>

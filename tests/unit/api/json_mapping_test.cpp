@@ -27,6 +27,7 @@ core::FrameResult frame_with_person() {
   head.pixel = {160, 40};  // no depth
   person.metrics.speed_mps = core::kNaN;
   person.metrics.accel_mps2 = 0.5;
+  person.metrics.speed_filtered_mps = 1.25;
   person.metrics.cyclic_area_px = 812;
   person.metrics.axis_whole = {true, {160, 120}, 1.5707963267948966, 3.0};
   frame.people.push_back(person);
@@ -51,6 +52,8 @@ TEST(FrameMessage, CarriesPeopleJointsBonesAndMetrics) {
   EXPECT_EQ(person["bones"].size(), core::bones_of_level(2).size());
   EXPECT_TRUE(person["metrics"]["speed_mps"].is_null());  // NaN is null
   EXPECT_EQ(person["metrics"]["accel_mps2"], 0.5);
+  EXPECT_EQ(person["metrics"]["speed_filtered_mps"], 1.25);
+  EXPECT_TRUE(person["metrics"]["accel_filtered_mps2"].is_null());
   EXPECT_NEAR(person["axes"]["whole"]["angle_deg"].get<double>(), 90.0, 1e-9);
   EXPECT_TRUE(person["boxes"]["whole"].is_null());
   EXPECT_NO_THROW(static_cast<void>(message.dump()));

@@ -107,7 +107,9 @@ TEST_F(MetricsFixture, SpeedAndAccelerationFromTheWaistTrack) {
 
 TEST_F(MetricsFixture, ARestartedWaistTrackRestartsTheFilteredSpeed) {
   const cv::Mat mask = walker_mask();
-  MetricsTracker tracker{MetricsOptions{}};
+  MetricsOptions options;
+  options.filtered_speed_window_s = 0.2;  // six frames: a speed from the sixth frame of each track
+  MetricsTracker tracker{options};
   core::Metrics metrics;
   for (int i = 0; i < 16; ++i) {
     // The walker leaves on the right and re-enters on the left at frame 10; the tracker restarts there.
@@ -120,6 +122,14 @@ TEST_F(MetricsFixture, ARestartedWaistTrackRestartsTheFilteredSpeed) {
       EXPECT_NEAR(metrics.speed_filtered_mps, 1.2, 1e-6) << i;
     }
   }
+}
+
+TEST(MetricsOptions, RejectsAFilteredSpeedWindowOutOfRange) {
+  MetricsOptions options;
+  options.filtered_speed_window_s = 0.05;
+  const std::vector<std::string> errors = options.validate();
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors.front().find("filtered_speed_window_s"), std::string::npos);
 }
 
 TEST(MetricsOptions, RejectsANonPositiveStepSpeedLimit) {

@@ -1,0 +1,99 @@
+#include "metrics/path_speed.h"
+
+#include <array>
+#include <cmath>
+#include <optional>
+
+namespace smc::metrics {
+namespace {
+
+// A speed needs a history over most of the window (still about two steps) and enough points to fit 3 terms.
+constexpr double kMinSpanFraction = 0.75;
+constexpr std::size_t kMinSamples = 6;
+constexpr int kPathSegments = 16;  // Simpson's rule over the fitted path; the speed along it varies slowly
+
+// Coefficients (a, b, c) of p(t) = a t^2 + b t + c per coordinate, by least squares; t relative to t_ref.
+struct QuadraticPath {
+  cv::Vec3d a, b, c;
+  cv::Vec3d velocity(double t) const { return 2.0 * t * a + b; }
+};
+
+std::optional<QuadraticPath> fit_path(const std::deque<std::pair<double, cv::Point3d>>& positions, double t_ref) {
+  cv::Matx33d normal = cv::Matx33d::zeros();
+  std::array<cv::Vec3d, 3> rhs{};  // rhs[k] = sum of t^(2-k) * p
+  for (const auto& [time_s, p] : positions) {
+    const double t = time_s - t_ref;
+    const cv::Vec3d basis(t * t, t, 1.0);
+    const cv::Vec3d point(p.x, p.y, p.z);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) normal(i, j) += basis[i] * basis[j];
+      rhs[static_cast<std::size_t>(i)] += basis[i] * point;
+    }
+  }
+  QuadraticPath path;
+  for (int axis = 0; axis < 3; ++axis) {
+    const cv::Vec3d column(rhs[0][axis], rhs[1][axis], rhs[2][axis]);
+    cv::Vec3d coefficients;
+    if (!cv::solve(normal, column, coefficients, cv::DECOMP_CHOLESKY)) return std::nullopt;
+    path.a[axis] = coefficients[0];
+    path.b[axis] = coefficients[1];
+    path.c[axis] = coefficients[2];
+  }
+  return path;
+}
+
+}  // namespace
+
+PathSpeedEstimator::PathSpeedEstimator(double window_s, double max_gap_s, double max_step_speed_mps,
+                                       int accel_lag_frames)
+    : window_s_(window_s),
+      max_gap_s_(max_gap_s),
+      max_step_speed_mps_(max_step_speed_mps),
+      accel_lag_frames_(static_cast<std::size_t>(accel_lag_frames)) {}
+
+void PathSpeedEstimator::reset() {
+  positions_.clear();
+  speeds_.clear();
+}
+
+bool PathSpeedEstimator::restarts_at(const cv::Point3d& com_m, double time_s) const {
+  if (positions_.empty()) return false;
+  const auto& [last_s, last_m] = positions_.back();
+  const double since_s = time_s - last_s;
+  return since_s <= 0 || since_s > max_gap_s_ || cv::norm(com_m - last_m) > max_step_speed_mps_ * since_s;
+}
+
+double PathSpeedEstimator::path_speed_mps() const {
+  const double first_s = positions_.front().first, last_s = positions_.back().first;
+  const double span_s = last_s - first_s;
+  if (positions_.size() < kMinSamples || span_s < kMinSpanFraction * window_s_) return core::kNaN;
+  const std::optional<QuadraticPath> path = fit_path(positions_, last_s);
+  if (!path) return core::kNaN;
+  // Path length over [first - last, 0] by Simpson's rule on the speed along the fitted path.
+  const double h = span_s / kPathSegments;
+  double sum = 0.0;
+  for (int i = 0; i <= kPathSegments; ++i) {
+    const double weight = (i == 0 || i == kPathSegments) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
+    sum += weight * cv::norm(path->velocity(-span_s + i * h));
+  }
+  return (sum * h / 3.0) / span_s;
+}
+
+Kinematics PathSpeedEstimator::update(const cv::Point3d& com_m, double time_s) {
+  if (restarts_at(com_m, time_s)) reset();
+  positions_.emplace_back(time_s, com_m);
+  // A tiny tolerance keeps the sample exactly window_s old (frame i - N at N / fps = window_s).
+  while (time_s - positions_.front().first > window_s_ + 1e-9) positions_.pop_front();
+
+  Kinematics k;
+  k.speed_mps = path_speed_mps();
+  if (!std::isfinite(k.speed_mps)) return k;
+  speeds_.emplace_back(time_s, k.speed_mps);
+  if (speeds_.size() > accel_lag_frames_ + 1) speeds_.pop_front();
+  if (speeds_.size() == accel_lag_frames_ + 1) {
+    k.accel_mps2 = (k.speed_mps - speeds_.front().second) / (time_s - speeds_.front().first);  // eq. 3.15
+  }
+  return k;
+}
+
+}  // namespace smc::metrics
