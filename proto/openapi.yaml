@@ -417,16 +417,31 @@ components:
     Summary:
       type: object
       description: Statistics over the session's stored frames (the first person of each frame).
-      required: [duration_s, frames, frames_with_person, distance_m, mean_speed_mps, max_speed_mps, mean_accel_mps2,
-                 steps, gait_cycles, time_per_level_s, full_model_fraction]
+      required: [duration_s, frames, frames_with_person, distance_m, mean_speed_mps, max_speed_mps,
+                 mean_walking_speed_mps, max_walking_speed_mps, mean_accel_mps2, steps, gait_cycles, time_per_level_s,
+                 full_model_fraction]
       additionalProperties: false
       properties:
         duration_s: {type: number, minimum: 0}
         frames: {type: integer, minimum: 0}
         frames_with_person: {type: integer, minimum: 0}
         distance_m: {type: number, minimum: 0, description: centre-of-mass track sampled every speed window}
-        mean_speed_mps: {type: number, minimum: 0}
-        max_speed_mps: {type: number, minimum: 0}
+        mean_speed_mps: {type: number, minimum: 0, description: "mean of the report's speed over 5 frames (eq. 3.11-3.14), which swings with every step; 0 when no frame has one"}
+        max_speed_mps: {type: number, minimum: 0, description: "maximum of the report's speed over 5 frames, step swings included; 0 when no frame has one"}
+        mean_walking_speed_mps:
+          type: number
+          minimum: 0
+          description: >-
+            Mean walking speed: the filtered speed (speed_filtered_mps of the frame CSV), the length of the tracked
+            centre of mass's path over the last 1.5 s divided by its duration, so it does not swing with every step
+            as mean_speed_mps (the report's 5-frame value) does. 0 when no frame has one (sessions recorded before
+            the walking speed was stored).
+        max_walking_speed_mps:
+          type: number
+          minimum: 0
+          description: >-
+            Maximum walking speed (see mean_walking_speed_mps); max_speed_mps stays the report's 5-frame value, whose
+            maximum includes the step swings. 0 when no frame has one.
         mean_accel_mps2: {type: number, minimum: 0, description: mean acceleration magnitude}
         steps: {type: integer, minimum: 0, description: peaks of the smoothed cyclic-motion signal (report eq. 3.10)}
         gait_cycles: {type: integer, minimum: 0, description: two steps make one gait cycle}

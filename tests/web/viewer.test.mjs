@@ -144,6 +144,12 @@ test('a session started in the page is listed over REST, stops, downloads its CS
   assert.ok(stopped.frames > 10, `${stopped.frames} frames recorded`);
   const item = page.locator(`#session-list li[data-id="${started.id}"]`);
   await waitFor('the summary in the list', async () => /m\/s/.test(await item.locator('.summary').textContent()));
+  // The line shows the walking speed when the session has one, else the report's 5-frame speed, labelled.
+  const s = stopped.summary;
+  const speed = s.mean_walking_speed_mps > 0
+    ? `walking ${s.mean_walking_speed_mps.toFixed(2)} m/s, max ${s.max_walking_speed_mps.toFixed(2)}`
+    : `5-frame speed ${s.mean_speed_mps.toFixed(2)} m/s, max ${s.max_speed_mps.toFixed(2)}`;
+  assert.ok((await item.locator('.summary').textContent()).includes(speed), `the line shows "${speed}"`);
 
   const [download] = await Promise.all([page.waitForEvent('download'), item.locator('a', { hasText: 'Download CSV' }).click()]);
   assert.match(download.suggestedFilename(), new RegExp(`^session-${started.id}-web-test\\.csv$`));

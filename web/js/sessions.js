@@ -1,5 +1,5 @@
 // Sessions (REST /api/v1/sessions): start one with a name, athlete and notes, stop it, list the past ones with
-// their summaries (duration, distance, mean and max speed, steps and gait cycles), download each one's CSV and
+// their summaries (duration, distance, mean and max walking speed, steps and gait cycles), download each one's CSV and
 // delete one after a confirmation. The list follows the WebSocket's session events, so sessions started or
 // stopped elsewhere (curl, another tablet) show too.
 import { ApiError, api } from './api.js';
@@ -21,11 +21,28 @@ export function formatDuration(seconds) {
   return `${minutes} min ${Math.round(seconds - minutes * 60)} s`;
 }
 
+// The walking speed (along the tracked path) is what a coach reads: the report's 5-frame speed swings
+// +-0.3 m/s with every step, so its maximum overstates a steady walk. Sessions stored before the walking speed
+// have none (0) and show the 5-frame values, labelled as such.
+function speedText(s) {
+  if (s.mean_walking_speed_mps > 0) {
+    return `walking ${fixed(s.mean_walking_speed_mps, 2)} m/s, max ${fixed(s.max_walking_speed_mps, 2)}`;
+  }
+  return `5-frame speed ${fixed(s.mean_speed_mps, 2)} m/s, max ${fixed(s.max_speed_mps, 2)}`;
+}
+
 function summaryText(session) {
   const s = session.summary;
   if (!s) return session.state === 'active' ? 'recording…' : 'no summary';
-  return `${formatDuration(s.duration_s)} · ${fixed(s.distance_m, 2)} m · mean ${fixed(s.mean_speed_mps, 2)} m/s · ` +
-    `max ${fixed(s.max_speed_mps, 2)} m/s · ${s.steps} steps, ${s.gait_cycles} cycles`;
+  return `${formatDuration(s.duration_s)} · ${fixed(s.distance_m, 2)} m · ${speedText(s)} · ` +
+    `${s.steps} steps, ${s.gait_cycles} cycles`;
+}
+
+// The 5-frame values on hover, for whoever compares with the report.
+function summaryTitle(session) {
+  const s = session.summary;
+  if (!s) return '';
+  return `report's 5-frame speed: mean ${fixed(s.mean_speed_mps, 2)} m/s, max ${fixed(s.max_speed_mps, 2)} m/s`;
 }
 
 export class Sessions {
@@ -133,7 +150,7 @@ export class Sessions {
     const item = element('li', { className: session.state === 'active' ? 'active' : '' }, [
       title,
       element('div', { className: 'meta', textContent: who }),
-      element('div', { className: 'meta summary', textContent: summaryText(session) }),
+      element('div', { className: 'meta summary', textContent: summaryText(session), title: summaryTitle(session) }),
       element('div', { className: 'actions' }, [csv, remove]),
     ]);
     item.dataset.id = session.id;

@@ -37,9 +37,11 @@ int run_process(const ProcessArgs& args) {
   out << "processed " << summary.frames() << " frames of " << args.recording.string() << " at " << stats.fps()
       << " frames/s\n"
       << "  person found in " << summary.frames_with_person()
-      << " frames; model levels 0..5: " << report["levels"].dump() << "\n"
-      << "  duration " << summary.duration_s() << " s, distance " << summary.distance_m() << " m, mean speed "
-      << summary.mean_speed_mps() << " m/s, max speed " << summary.max_speed_mps() << " m/s\n"
+      << " frames; model levels 0..6: " << report["levels"].dump() << "\n"
+      << "  duration " << summary.duration_s() << " s, distance " << summary.distance_m() << " m, walking speed "
+      << summary.mean_walking_speed_mps() << " m/s (max " << summary.max_walking_speed_mps()
+      << "), 5-frame speed (report 3.5) " << summary.mean_speed_mps() << " m/s (max " << summary.max_speed_mps()
+      << ")\n"
       << "  depth look-ups without a disparity of their own: " << 100.0 * summary.depth_fallback_rate() << " %\n";
   return 0;
 }

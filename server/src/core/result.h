@@ -89,8 +89,9 @@ struct Metrics {
   double speed_mps = kNaN;       // eq. 3.11-3.14 over the speed window, per second from the timestamps
   double accel_mps2 = kNaN;      // eq. 3.15, per second
   double cyclic_area_px = kNaN;  // eq. 3.10: silhouette area below the centre of mass
-  // The same from the tracked (Kalman-filtered) centre of mass: speed is the filtered velocity's magnitude,
-  // acceleration eq. 3.15 over the filtered speeds. NaN without a track.
+  // From the tracked (Kalman-filtered) centre of mass: the walking speed along its path over the last
+  // metrics.filtered_speed_window_s (metrics/path_speed.h), acceleration eq. 3.15 over those speeds. NaN
+  // without a track or until the track spans most of the window.
   double speed_filtered_mps = kNaN;
   double accel_filtered_mps2 = kNaN;
   PrincipalAxis axis_whole, axis_upper, axis_lower;

@@ -27,6 +27,11 @@ void RunSummary::add(const core::FrameResult& frame) {
     ++speed_count_;
     max_speed_mps_ = std::max(max_speed_mps_, m.speed_mps);
   }
+  if (std::isfinite(m.speed_filtered_mps)) {
+    walking_speed_sum_ += m.speed_filtered_mps;
+    ++walking_speed_count_;
+    max_walking_speed_mps_ = std::max(max_walking_speed_mps_, m.speed_filtered_mps);
+  }
   if (std::isfinite(m.accel_mps2)) {
     accel_sum_ += std::abs(m.accel_mps2);
     ++accel_count_;
@@ -56,6 +61,8 @@ nlohmann::json RunSummary::to_json() const {
           {"distance_m", distance_m_},
           {"mean_speed_mps", mean_speed_mps()},
           {"max_speed_mps", max_speed_mps_},
+          {"mean_walking_speed_mps", mean_walking_speed_mps()},
+          {"max_walking_speed_mps", max_walking_speed_mps_},
           {"mean_abs_accel_mps2", mean_abs_accel_mps2()},
           {"depth_lookups",
            {{"total", depth_.lookups},

@@ -1,6 +1,7 @@
 // Statistics over a run of frames (a processed recording, later a recorded session): frames, time per model
-// level, distance travelled by the centre of mass, mean and max speed, mean acceleration magnitude, and how
-// often the depth look-up needed its ROI fallback (report 4.3). Thread-safety: not thread-safe.
+// level, distance travelled by the centre of mass, mean and max speed (the report's 5-frame value), mean and max
+// walking speed (the filtered speed along the tracked path), mean acceleration magnitude, and how often the
+// depth look-up needed its ROI fallback (report 4.3). Thread-safety: not thread-safe.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -26,6 +27,10 @@ class RunSummary {
   double distance_m() const { return distance_m_; }
   double mean_speed_mps() const { return speed_count_ > 0 ? speed_sum_ / speed_count_ : 0.0; }
   double max_speed_mps() const { return max_speed_mps_; }
+  double mean_walking_speed_mps() const {
+    return walking_speed_count_ > 0 ? walking_speed_sum_ / walking_speed_count_ : 0.0;
+  }
+  double max_walking_speed_mps() const { return max_walking_speed_mps_; }
   double mean_abs_accel_mps2() const { return accel_count_ > 0 ? accel_sum_ / accel_count_ : 0.0; }
   const std::array<std::int64_t, core::kMaxModelLevel + 1>& level_counts() const { return level_counts_; }
   const core::DepthLookupStats& depth_stats() const { return depth_; }
@@ -43,6 +48,8 @@ class RunSummary {
   std::optional<std::pair<std::int64_t, cv::Point3d>> last_track_point_;
   double speed_sum_ = 0.0, max_speed_mps_ = 0.0, accel_sum_ = 0.0;
   std::int64_t speed_count_ = 0, accel_count_ = 0;
+  double walking_speed_sum_ = 0.0, max_walking_speed_mps_ = 0.0;
+  std::int64_t walking_speed_count_ = 0;
   std::array<std::int64_t, core::kMaxModelLevel + 1> level_counts_{};
   core::DepthLookupStats depth_;
 };

@@ -25,6 +25,8 @@ FrameRecord make_frame_record(std::int64_t session_id, const core::FrameResult& 
     }
     out.speed_mps = m.speed_mps;
     out.accel_mps2 = m.accel_mps2;
+    out.speed_filtered_mps = m.speed_filtered_mps;
+    out.accel_filtered_mps2 = m.accel_filtered_mps2;
     out.cyclic_area_px = m.cyclic_area_px;
     out.csv_row = rows.substr(begin, end - begin);
     record.people.push_back(std::move(out));

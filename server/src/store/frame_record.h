@@ -18,6 +18,8 @@ struct PersonRecord {
   double com_x_m = core::kNaN, com_y_m = core::kNaN, com_z_m = core::kNaN;
   double speed_mps = core::kNaN;
   double accel_mps2 = core::kNaN;
+  double speed_filtered_mps = core::kNaN;   // walking speed along the tracked path
+  double accel_filtered_mps2 = core::kNaN;  // eq. 3.15 over the walking speeds
   double cyclic_area_px = core::kNaN;
   std::string csv_row;  // without the newline
 };

@@ -41,6 +41,15 @@ constexpr std::array<const char*, kSchemaVersion> kMigrations = {
     R"sql(
       ALTER TABLE sessions ADD COLUMN source TEXT NOT NULL DEFAULT '';
     )sql",
+    // 3: the walking speed and its acceleration (core::Metrics' filtered values) beside the report's 5-frame
+    // ones, for the summary's walking speed. Rows stored before stay NULL (unknown); stored summaries get the
+    // walking speed a recomputation would give them (0: none known), so they keep matching the REST schema.
+    R"sql(
+      ALTER TABLE frame_people ADD COLUMN speed_filtered_mps REAL;
+      ALTER TABLE frame_people ADD COLUMN accel_filtered_mps2 REAL;
+      UPDATE sessions SET summary = json_set(summary, '$.mean_walking_speed_mps', 0.0, '$.max_walking_speed_mps', 0.0)
+        WHERE summary IS NOT NULL AND json_valid(summary);
+    )sql",
 };
 
 }  // namespace

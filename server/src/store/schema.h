@@ -7,7 +7,7 @@
 
 namespace smc::store {
 
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 
 // The version of db (0 for a new, empty database).
 int schema_version(Database& db);

@@ -170,8 +170,8 @@ void SessionStore::write_frames(std::span<const FrameRecord> frames) {
                          "INSERT OR REPLACE INTO frames(session_id, frame_index, time_s, people) VALUES (?, ?, ?, ?)");
   Statement person_insert(write_db_,
                           "INSERT OR REPLACE INTO frame_people(session_id, frame_index, person, model_level, com_x, "
-                          "com_y, com_z, speed_mps, accel_mps2, cyclic_area_px, csv_row) "
-                          "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+                          "com_y, com_z, speed_mps, accel_mps2, cyclic_area_px, csv_row, speed_filtered_mps, "
+                          "accel_filtered_mps2) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   for (const FrameRecord& frame : frames) {
     frame_insert.bind(1, frame.session_id).bind(2, frame.frame_index).bind(3, frame.time_s);
     frame_insert.bind(4, static_cast<std::int64_t>(frame.people.size())).run();
@@ -180,7 +180,8 @@ void SessionStore::write_frames(std::span<const FrameRecord> frames) {
       person_insert.bind(1, frame.session_id).bind(2, frame.frame_index).bind(3, person.person);
       person_insert.bind(4, person.model_level).bind(5, person.com_x_m).bind(6, person.com_y_m);
       person_insert.bind(7, person.com_z_m).bind(8, person.speed_mps).bind(9, person.accel_mps2);
-      person_insert.bind(10, person.cyclic_area_px).bind(11, person.csv_row).run();
+      person_insert.bind(10, person.cyclic_area_px).bind(11, person.csv_row).bind(12, person.speed_filtered_mps);
+      person_insert.bind(13, person.accel_filtered_mps2).run();
       person_insert.reset();
     }
   }
@@ -193,7 +194,7 @@ nlohmann::json SessionStore::summarize(std::int64_t id) {
   // One statement reads one WAL snapshot and steps row by row, so memory stays flat whatever the length.
   Statement select(read_db_,
                    "SELECT f.frame_index, f.time_s, p.model_level, p.com_x, p.com_y, p.com_z, p.speed_mps, "
-                   "p.accel_mps2, p.cyclic_area_px FROM frames f LEFT JOIN frame_people p "
+                   "p.accel_mps2, p.cyclic_area_px, p.speed_filtered_mps FROM frames f LEFT JOIN frame_people p "
                    "ON p.session_id = f.session_id AND p.frame_index = f.frame_index AND p.person = "
                    "(SELECT min(person) FROM frame_people q WHERE q.session_id = f.session_id "
                    "AND q.frame_index = f.frame_index) "
@@ -213,6 +214,7 @@ nlohmann::json SessionStore::summarize(std::int64_t id) {
       frame.speed_mps = select.real(6);
       frame.accel_mps2 = select.real(7);
       frame.cyclic_area_px = select.real(8);
+      frame.speed_filtered_mps = select.real(9);  // NaN for rows stored before schema version 3
     }
     builder.add(frame);
   }

@@ -79,6 +79,11 @@ void SessionSummaryBuilder::add(const SummaryFrame& frame) {
     ++speed_count_;
     max_speed_mps_ = std::max(max_speed_mps_, frame.speed_mps);
   }
+  if (std::isfinite(frame.speed_filtered_mps)) {
+    walking_speed_sum_ += frame.speed_filtered_mps;
+    ++walking_speed_count_;
+    max_walking_speed_mps_ = std::max(max_walking_speed_mps_, frame.speed_filtered_mps);
+  }
   if (std::isfinite(frame.accel_mps2)) {
     accel_sum_ += std::abs(frame.accel_mps2);
     ++accel_count_;
@@ -107,6 +112,9 @@ nlohmann::json SessionSummaryBuilder::to_json() const {
           {"distance_m", distance_m_},
           {"mean_speed_mps", speed_count_ > 0 ? speed_sum_ / static_cast<double>(speed_count_) : 0.0},
           {"max_speed_mps", max_speed_mps_},
+          {"mean_walking_speed_mps",
+           walking_speed_count_ > 0 ? walking_speed_sum_ / static_cast<double>(walking_speed_count_) : 0.0},
+          {"max_walking_speed_mps", max_walking_speed_mps_},
           {"mean_accel_mps2", accel_count_ > 0 ? accel_sum_ / static_cast<double>(accel_count_) : 0.0},
           {"steps", peaks_.peaks()},
           {"gait_cycles", peaks_.peaks() / 2},

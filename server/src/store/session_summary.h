@@ -1,9 +1,10 @@
 // Summary statistics of a recorded session, computed by streaming over its stored frames in order (never
 // holding the session in memory): duration, frames, distance travelled by the centre of mass (sampled every
-// speed window so jitter does not add length), mean and max speed, mean acceleration magnitude, steps and gait
-// cycles counted from the cyclic-motion signal (report eq. 3.10: peaks of the smoothed area below the centre
-// of mass; two steps make one gait cycle), time per model level and the fraction of frames with the full
-// (level 5) model. Thread-safety: not thread-safe (a local accumulator).
+// speed window so jitter does not add length), mean and max speed (the report's 5-frame value, which swings
+// with every step), mean and max walking speed (the filtered speed along the tracked path, what a coach reads),
+// mean acceleration magnitude, steps and gait cycles counted from the cyclic-motion signal (report eq. 3.10:
+// peaks of the smoothed area below the centre of mass; two steps make one gait cycle), time per model level and
+// the fraction of frames with the full (level 5) model. Thread-safety: not thread-safe (a local accumulator).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -11,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <optional>
 
 #include "core/keypoints.h"
@@ -28,6 +30,8 @@ struct SummaryFrame {
   double speed_mps = 0;       // NaN when unknown
   double accel_mps2 = 0;      // NaN when unknown
   double cyclic_area_px = 0;  // NaN when unknown
+  // Walking speed along the tracked path; NaN when unknown (as in rows stored before schema version 3).
+  double speed_filtered_mps = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Counts peaks of a smoothed signal with hysteresis: a peak is counted when the signal falls by the relative
@@ -79,6 +83,8 @@ class SessionSummaryBuilder {
   std::optional<TrackPoint> last_track_point_;
   double speed_sum_ = 0, max_speed_mps_ = 0, accel_sum_ = 0;
   std::int64_t speed_count_ = 0, accel_count_ = 0;
+  double walking_speed_sum_ = 0, max_walking_speed_mps_ = 0;
+  std::int64_t walking_speed_count_ = 0;
   PeakCounter peaks_;
 };
 

@@ -1,7 +1,8 @@
-// Summary statistics on hand-made signals: peak counting with hysteresis, time per level, distance.
+// Summary statistics on hand-made signals: peak counting with hysteresis, time per level, distance, walking speed.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "store/session_summary.h"
@@ -32,6 +33,50 @@ TEST(SessionSummary, EmptySessionIsAllZero) {
   EXPECT_EQ(summary["frames"], 0);
   EXPECT_EQ(summary["duration_s"], 0.0);
   EXPECT_EQ(summary["gait_cycles"], 0);
+  EXPECT_EQ(summary["mean_walking_speed_mps"], 0.0);
+  EXPECT_EQ(summary["max_walking_speed_mps"], 0.0);
+}
+
+TEST(SessionSummary, WalkingSpeedIsTheFilteredSpeedBesideThe5FrameOne) {
+  SessionSummaryBuilder builder;
+  for (int i = 0; i < 90; ++i) {
+    SummaryFrame frame;
+    frame.frame_index = i;
+    frame.time_s = i / 30.0;
+    frame.has_person = i % 30 != 29;  // nobody now and then: no speed of either kind counted
+    frame.model_level = 5;
+    // The 5-frame speed swings +-0.3 m/s with each step; the walking speed is unknown for the first second,
+    // then steady at 1.3 m/s with one faster stretch at 1.5 m/s.
+    frame.speed_mps = 1.3 + 0.3 * std::sin(2.0 * std::numbers::pi * 2.0 * frame.time_s);
+    frame.accel_mps2 = 0.0;
+    frame.speed_filtered_mps = i < 30 ? std::numeric_limits<double>::quiet_NaN() : (i >= 60 && i < 70 ? 1.5 : 1.3);
+    frame.cyclic_area_px = 800.0;
+    builder.add(frame);
+  }
+  const nlohmann::json summary = builder.to_json();
+  // Frames 30..89 with a person: 58, of which 10 at 1.5 m/s.
+  EXPECT_NEAR(summary["mean_walking_speed_mps"].get<double>(), (48 * 1.3 + 10 * 1.5) / 58.0, 1e-12);
+  EXPECT_NEAR(summary["max_walking_speed_mps"].get<double>(), 1.5, 1e-12);
+  // The 5-frame values are unchanged by the walking speed: their maximum still holds the step swing.
+  EXPECT_GT(summary["max_speed_mps"].get<double>(), 1.55);
+  EXPECT_NEAR(summary["mean_speed_mps"].get<double>(), 1.3, 0.02);
+}
+
+TEST(SessionSummary, NoWalkingSpeedIsZeroLikeTheMeanSpeed) {
+  SessionSummaryBuilder builder;
+  for (int i = 0; i < 30; ++i) {
+    SummaryFrame frame;
+    frame.frame_index = i;
+    frame.time_s = i / 30.0;
+    frame.has_person = true;
+    frame.model_level = 5;
+    frame.speed_mps = 1.0;
+    builder.add(frame);  // speed_filtered_mps left unknown, as for rows stored before schema version 3
+  }
+  const nlohmann::json summary = builder.to_json();
+  EXPECT_EQ(summary["mean_walking_speed_mps"], 0.0);
+  EXPECT_EQ(summary["max_walking_speed_mps"], 0.0);
+  EXPECT_NEAR(summary["mean_speed_mps"].get<double>(), 1.0, 1e-12);
 }
 
 TEST(SessionSummary, StraightWalkDistanceAndCycles) {

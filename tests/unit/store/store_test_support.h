@@ -29,7 +29,8 @@ class TempDir {
 };
 
 // A frame with one walking person at level 5 (or none when people == 0), its centre of mass moving 1 m/s in x
-// and its cyclic area oscillating with a 1 s period.
+// and its cyclic area oscillating with a 1 s period. The walking (filtered) speed is 1.2 m/s once its 1.5 s
+// window has filled, a value apart from the 5-frame speed's so a test can tell which column it read.
 inline core::FrameResult walking_frame(std::int64_t index, double fps = 30.0, int people = 1) {
   core::FrameResult frame;
   frame.index = index;
@@ -52,6 +53,8 @@ inline core::FrameResult walking_frame(std::int64_t index, double fps = 30.0, in
     person.metrics.com_px = {100.0 + index, 120.0};
     person.metrics.speed_mps = index >= 5 ? 1.0 : core::kNaN;
     person.metrics.accel_mps2 = index >= 10 ? 0.0 : core::kNaN;
+    person.metrics.speed_filtered_mps = index >= 45 ? 1.2 : core::kNaN;
+    person.metrics.accel_filtered_mps2 = index >= 50 ? 0.0 : core::kNaN;
     person.metrics.cyclic_area_px = 1000.0 + 300.0 * std::sin(2.0 * 3.14159265358979 * frame.time_s * 2.0);
     frame.people.push_back(person);
   }
