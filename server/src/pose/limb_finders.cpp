@@ -17,6 +17,12 @@ constexpr double kEdgeGapPx = 1.0;                  // a scan to an edge steps o
 constexpr double kKneeSearchRatio = 0.10;           // how far across the leg's line the knee's run may lie
 constexpr double kMinKneeT = 0.2, kMaxKneeT = 0.8;  // the knee lies between hip and foot
 constexpr double kFrontShoulderHalfRatio = 0.145;   // neck to the silhouette edge seen from the front
+// A raised arm: a piece of the silhouette apart from the head's, in the part from this far above the neck (body
+// heights; the shoulders' tops reach about 0.04) up to a hand's reach above it, of at least this area there (a
+// forearm and hand are about 0.03 x 0.15 body heights; less is a fattened edge or noise).
+constexpr double kRaisedHandAboveNeckRatio = 0.06;
+constexpr double kRaisedHandReachRatio = 0.45;
+constexpr double kMinRaisedArmAreaRatio = 0.0012;
 
 cv::Point2d across_of(const cv::Point2d& up) { return {-up.y, up.x}; }
 
@@ -35,6 +41,19 @@ double distance_to_edge(const cv::Mat& mask, const cv::Point2d& from, const cv::
   const std::optional<cv::Point2d> edge = march_to_edge(mask, from, direction, kEdgeGapPx);
   return edge ? (*edge - from).dot(direction) : 0.0;
 }
+
+// The best-scoring silhouette pixel of one side of a hand search (count: the raised arm's area).
+struct HandSearch {
+  std::optional<cv::Point2d> tip;
+  double score = 0.0;
+  int count = 0;
+  void offer(const cv::Point2d& p, double candidate_score) {
+    if (candidate_score > score) {
+      score = candidate_score;
+      tip = p;
+    }
+  }
+};
 
 }  // namespace
 
@@ -100,8 +119,52 @@ std::optional<std::array<cv::Point2d, 2>> find_shoulders(const cv::Mat& mask, co
                                     neck + across * std::max(0.0, half[1] - inset_px)};
 }
 
+std::array<HandSearch, 2> raised_hands(const cv::Mat& mask, const cv::Point2d& neck, const cv::Point2d& head,
+                                       const cv::Point2d& up, double height_px) {
+  std::array<HandSearch, 2> raised;  // on the -across and +across sides
+  // Above the shoulders the silhouette is the head and, apart from it, any raised arm: the pieces of that part
+  // of the mask, the head's being the one under the head point.
+  const cv::Rect image(0, 0, mask.cols, mask.rows);
+  const int top = static_cast<int>(std::floor(neck.y - kRaisedHandReachRatio * height_px));
+  const int bottom = static_cast<int>(std::floor(neck.y - kRaisedHandAboveNeckRatio * height_px));
+  const int reach = static_cast<int>(std::ceil(kRaisedHandReachRatio * height_px));
+  const cv::Rect above =
+      cv::Rect(static_cast<int>(std::floor(neck.x)) - reach, top, 2 * reach + 1, bottom - top + 1) & image;
+  const cv::Point head_at(static_cast<int>(std::lround(head.x)) - above.x,
+                          static_cast<int>(std::lround(head.y)) - above.y);
+  if (above.empty() || !cv::Rect(0, 0, above.width, above.height).contains(head_at)) return raised;
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(mask(above), labels, stats, centroids, 8, CV_32S);
+  const int head_label = labels.at<int>(head_at);
+  if (head_label == 0) return raised;  // the head point is off the silhouette: no head to tell an arm from
+  const cv::Point2d across = across_of(up);
+  const int min_area = static_cast<int>(std::ceil(kMinRaisedArmAreaRatio * height_px * height_px));
+  for (int label = 1; label < count; ++label) {
+    const int area = stats.at<int>(label, cv::CC_STAT_AREA);
+    if (label == head_label || area < min_area) continue;
+    // The piece's highest row, at the middle of its pixels there: the hand's end.
+    const int y = stats.at<int>(label, cv::CC_STAT_TOP);
+    const int* row = labels.ptr<int>(y);
+    int first = -1, last = -1;
+    for (int x = 0; x < labels.cols; ++x) {
+      if (row[x] != label) continue;
+      if (first < 0) first = x;
+      last = x;
+    }
+    const cv::Point2d tip(above.x + 0.5 * (first + last), above.y + y);
+    const cv::Point2d centre(above.x + centroids.at<double>(label, 0), above.y + centroids.at<double>(label, 1));
+    HandSearch& side = raised[(centre - head).dot(across) < 0.0 ? 0 : 1];
+    if (area > side.count) {  // the larger piece on a side is the arm
+      side.count = area;
+      side.tip = tip;
+    }
+  }
+  return raised;
+}
+
 std::optional<std::array<cv::Point2d, 2>> find_hands(const cv::Mat& mask, const cv::Point2d& neck,
-                                                     const cv::Point2d& waist, const cv::Point2d& up, double height_px,
+                                                     const cv::Point2d& waist, const cv::Point2d& head,
+                                                     const cv::Point2d& up, double height_px,
                                                      const LimbOptions& options) {
   const cv::Point2d across = across_of(up);
   const double top_px = options.hand_top_ratio * height_px, bottom_px = options.hand_bottom_ratio * height_px;
@@ -114,8 +177,7 @@ std::optional<std::array<cv::Point2d, 2>> find_hands(const cv::Mat& mask, const 
   // The rows the band can cover (the axis leans at most ~25 degrees).
   const int first_row = std::max(0, static_cast<int>(std::floor(neck.y + 0.85 * top_px)) - 1);
   const int last_row = std::min(mask.rows - 1, static_cast<int>(std::ceil(neck.y + bottom_px)) + 1);
-  std::array<double, 2> reach = {0.0, 0.0};  // outermost distance on the -across and +across sides
-  std::array<std::optional<cv::Point2d>, 2> tip;
+  std::array<HandSearch, 2> band;  // outermost pixel on the -across and +across sides
   for (int y = first_row; y <= last_row; ++y) {
     const unsigned char* row = mask.ptr<unsigned char>(y);
     for (int x = 0; x < mask.cols; ++x) {
@@ -124,17 +186,23 @@ std::optional<std::array<cv::Point2d, 2>> find_hands(const cv::Mat& mask, const 
       const double below = (p - neck).dot(-up);
       if (below < top_px || below > bottom_px) continue;
       const double beside = sign * (p - neck).dot(axis_across);
-      const std::size_t side = beside < 0.0 ? 0 : 1;
-      if (std::abs(beside) > reach[side]) {
-        reach[side] = std::abs(beside);
-        tip[side] = p;
-      }
+      band[beside < 0.0 ? 0 : 1].offer(p, std::abs(beside));
     }
   }
+  const std::array<HandSearch, 2> raised = raised_hands(mask, neck, head, up, height_px);
   const double min_reach_px = options.min_hand_reach_ratio * height_px;
-  if (!tip[0] || !tip[1] || reach[0] < min_reach_px || reach[1] < min_reach_px) return std::nullopt;
   const double inset_px = options.hand_inset_ratio * height_px;
-  return std::array<cv::Point2d, 2>{*tip[0] + across * inset_px, *tip[1] - across * inset_px};
+  std::array<cv::Point2d, 2> hands;
+  for (std::size_t side = 0; side < 2; ++side) {
+    if (raised[side].tip) {
+      hands[side] = *raised[side].tip - up * inset_px;  // the hand's centre lies down the raised arm
+    } else if (band[side].tip && band[side].score >= min_reach_px) {
+      hands[side] = *band[side].tip + (side == 0 ? across : -across) * inset_px;
+    } else {
+      return std::nullopt;
+    }
+  }
+  return hands;
 }
 
 std::optional<Limbs> find_limbs(const cv::Mat& mask, const LimbInputs& in, const LimbOptions& options) {
@@ -153,7 +221,7 @@ std::optional<Limbs> find_limbs(const cv::Mat& mask, const LimbInputs& in, const
   }
   const std::optional<std::array<cv::Point2d, 2>> shoulders = find_shoulders(mask, in.neck, up, in.height_px, options);
   const std::optional<std::array<cv::Point2d, 2>> hands =
-      find_hands(mask, in.neck, in.waist, up, in.height_px, options);
+      find_hands(mask, in.neck, in.waist, in.head, up, in.height_px, options);
   if (!shoulders || !hands) return std::nullopt;
   const cv::Point2d across = across_of(up);
   // Candidates are ordered along +across; index 0 is the person's left when the left hip is on that side.

@@ -9,7 +9,9 @@
 //   radius (a fraction of the height), which is right seen from the front, the side or in between; an edge
 //   farther than a front view allows is an arm held out and takes the other side's width;
 // - hands: in the band of heights where hanging or swinging hands are, the silhouette's outermost pixel on each
-//   side of the body's axis, moved inward by half a hand's width.
+//   side of the body's axis, moved inward by half a hand's width; a hand raised above the shoulders (clear of
+//   the head) is the highest pixel of its arm, one held out level with them the outermost, each moved onto
+//   the hand's centre.
 // Left and right follow the level-5 labels: knees those of their feet, shoulders those of the hips; hands those
 // of the hips seen from the front or back and, seen from the side, opposite to the feet (the arm swings forward
 // with the other side's leg). Thread-safety: stateless functions.
@@ -42,7 +44,7 @@ struct LimbOptions {
 
 // The level-5 model a level-6 search starts from; pairs are (person's left, person's right).
 struct LimbInputs {
-  cv::Point2d waist, neck;
+  cv::Point2d waist, neck, head;
   std::array<cv::Point2d, 2> hips, feet;
   double height_px = 0.0;  // the body's extent along its axis
   bool side_view = false;  // walking parallel to the camera
@@ -64,8 +66,10 @@ std::optional<std::array<cv::Point2d, 2>> find_shoulders(const cv::Mat& mask, co
                                                          const LimbOptions& options);
 
 // The two hands, ordered by image position along "across" (index 0 on the -across side of the axis).
+// head: level 3's head point (above the shoulders a raised hand is told from the head by it).
 std::optional<std::array<cv::Point2d, 2>> find_hands(const cv::Mat& mask, const cv::Point2d& neck,
-                                                     const cv::Point2d& waist, const cv::Point2d& up, double height_px,
+                                                     const cv::Point2d& waist, const cv::Point2d& head,
+                                                     const cv::Point2d& up, double height_px,
                                                      const LimbOptions& options);
 
 // Every limb joint, labelled, with the trunk (waist to neck) as the body's up; nullopt when one of them is not

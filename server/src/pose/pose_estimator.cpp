@@ -341,6 +341,7 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
     const auto point = [&at](Keypoint k) { return at[static_cast<std::size_t>(core::index_of(k))]; };
     const LimbInputs limb_inputs{point(Keypoint::kWaist),
                                  point(Keypoint::kNeck),
+                                 point(Keypoint::kHead),
                                  {point(Keypoint::kHipLeft), point(Keypoint::kHipRight)},
                                  {point(Keypoint::kFootLeft), point(Keypoint::kFootRight)},
                                  body.height_px,

@@ -1,7 +1,7 @@
 // Level-6 limb finders on hand-drawn silhouettes: a front view with the body's proportions (height 150 px:
 // shoulders 0.105 H beside the neck inside a 0.04 H round end, legs from the hips to the feet with the knees
-// half way, arms hanging beside the hips with the hands at their ends), an arm held out sideways, and legs that
-// touch in one wide run.
+// half way, arms hanging beside the hips with the hands at their ends), an arm held out sideways, an arm raised
+// beside the head, a head leaning off the trunk's line, and legs that touch in one wide run.
 #include "pose/limb_finders.h"
 
 #include <gtest/gtest.h>
@@ -22,15 +22,21 @@ struct FrontFigure {
   cv::Point2d hip_left{167, 108}, hip_right{153, 108};  // facing the camera: the person's left at image right
   cv::Point2d foot_left{172, 176}, foot_right{148, 176};
   cv::Point2d hand_left{186, 112}, hand_right{134, 112};
+  cv::Point2d head{160, 39};  // the head's centre (16 px above the neck)
+  double head_tilt_deg = 0.0;
   bool right_arm_out = false;
+  bool right_arm_raised = false;  // waving: the upper arm out, the forearm up beside the head
 };
+
+// A waving right arm: the elbow out at the shoulders' height, the hand above the head's centre beside it.
+const cv::Point2d kRaisedElbow{116, 60}, kRaisedHand{112, 30};
 
 cv::Point at(const cv::Point2d& p) { return {static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y))}; }
 
 cv::Mat draw(const FrontFigure& f) {
   cv::Mat mask = cv::Mat::zeros(kSize, CV_8UC1);
   const cv::Scalar on(255);
-  cv::ellipse(mask, at(f.neck + cv::Point2d(0, -16)), cv::Size(7, 11), 0, 0, 360, on, cv::FILLED);
+  cv::ellipse(mask, at(f.head), cv::Size(7, 11), f.head_tilt_deg, 0, 360, on, cv::FILLED);
   // Shoulder girdle: a capsule between the shoulder joints.
   const cv::Point2d sl = f.neck + cv::Point2d(f.shoulder_half, 0), sr = f.neck - cv::Point2d(f.shoulder_half, 0);
   cv::line(mask, at(sl), at(sr), on, 2 * static_cast<int>(f.shoulder_radius) + 1);
@@ -44,6 +50,12 @@ cv::Mat draw(const FrontFigure& f) {
   // Arms hanging from the shoulders to the hands (4 px), hands as 8x10 ellipses; the right arm may be held out.
   cv::line(mask, at(sl), at(f.hand_left), on, 4);
   cv::ellipse(mask, at(f.hand_left), cv::Size(4, 5), 0, 0, 360, on, cv::FILLED);
+  if (f.right_arm_raised) {
+    cv::line(mask, at(sr), at(kRaisedElbow), on, 4);
+    cv::line(mask, at(kRaisedElbow), at(kRaisedHand), on, 4);
+    cv::ellipse(mask, at(kRaisedHand), cv::Size(4, 5), 0, 0, 360, on, cv::FILLED);
+    return mask;
+  }
   const cv::Point2d hand_right = f.right_arm_out ? sr + cv::Point2d(-55, 0) : f.hand_right;
   cv::line(mask, at(sr), at(hand_right), on, 4);
   cv::ellipse(mask, at(hand_right), cv::Size(5, 4), 0, 0, 360, on, cv::FILLED);
@@ -51,7 +63,7 @@ cv::Mat draw(const FrontFigure& f) {
 }
 
 LimbInputs inputs_of(const FrontFigure& f) {
-  return {f.waist, f.neck, {f.hip_left, f.hip_right}, {f.foot_left, f.foot_right}, kHeight, false};
+  return {f.waist, f.neck, f.head, {f.hip_left, f.hip_right}, {f.foot_left, f.foot_right}, kHeight, false};
 }
 
 TEST(LimbOptions, DefaultsAreValidAndErrorsNameTheField) {
@@ -120,9 +132,31 @@ TEST(LimbFinders, AnArmHeldOutDoesNotMoveItsShoulder) {
   EXPECT_NEAR((*shoulders)[1].x, f.neck.x + f.shoulder_half, 1.5);
   // The held-out hand is the farthest pixel on its side only when it lies in the hands' band: here it is at
   // shoulder height, so the band finds the end of the arm's drop instead; the other hand is unaffected.
-  const auto hands = find_hands(mask, f.neck, f.waist, {0, -1}, kHeight, LimbOptions{});
+  const auto hands = find_hands(mask, f.neck, f.waist, f.head, {0, -1}, kHeight, LimbOptions{});
   ASSERT_TRUE(hands.has_value());
   EXPECT_LT(cv::norm((*hands)[1] - f.hand_left), 3.0);
+}
+
+TEST(LimbFinders, AHandRaisedBesideTheHeadIsItsArmsHighestPoint) {
+  FrontFigure f;
+  f.right_arm_raised = true;
+  const std::optional<Limbs> limbs = find_limbs(draw(f), inputs_of(f), LimbOptions{});
+  ASSERT_TRUE(limbs.has_value());
+  // The hand's centre: the arm's highest pixel (the ellipse's top, 5 px above it) moved down by 0.025 H.
+  EXPECT_LT(cv::norm(limbs->hands[1] - kRaisedHand), 2.0) << limbs->hands[1];
+  EXPECT_LT(cv::norm(limbs->hands[0] - f.hand_left), 3.0);  // the other hand still hangs in its band
+}
+
+TEST(LimbFinders, AHeadOffTheTrunksLineIsNotARaisedHand) {
+  // The head leans well off the neck-waist line: its pixels beside that line are the head's, not an arm's (the
+  // line from the neck through the head point stays in the head), so both hands stay in their band.
+  FrontFigure f;
+  f.head = {170, 40};
+  f.head_tilt_deg = 25.0;
+  const std::optional<Limbs> limbs = find_limbs(draw(f), inputs_of(f), LimbOptions{});
+  ASSERT_TRUE(limbs.has_value());
+  EXPECT_LT(cv::norm(limbs->hands[0] - f.hand_left), 3.0);
+  EXPECT_LT(cv::norm(limbs->hands[1] - f.hand_right), 3.0);
 }
 
 TEST(LimbFinders, KneesOfTouchingLegsLieInsideTheirOwnEdges) {
@@ -142,7 +176,7 @@ TEST(LimbFinders, NothingWithoutASilhouette) {
   EXPECT_FALSE(find_limbs(empty, inputs_of(f), LimbOptions{}).has_value());
   EXPECT_FALSE(find_knee(empty, f.hip_left, f.foot_left, 178, {0, -1}, kHeight, LimbOptions{}).has_value());
   EXPECT_FALSE(find_shoulders(empty, f.neck, {0, -1}, kHeight, LimbOptions{}).has_value());
-  EXPECT_FALSE(find_hands(empty, f.neck, f.waist, {0, -1}, kHeight, LimbOptions{}).has_value());
+  EXPECT_FALSE(find_hands(empty, f.neck, f.waist, f.head, {0, -1}, kHeight, LimbOptions{}).has_value());
 }
 
 }  // namespace
