@@ -42,7 +42,9 @@ int run_process(const ProcessArgs& args) {
       << summary.mean_walking_speed_mps() << " m/s (max " << summary.max_walking_speed_mps()
       << "), 5-frame speed (report 3.5) " << summary.mean_speed_mps() << " m/s (max " << summary.max_speed_mps()
       << ")\n"
-      << "  depth look-ups without a disparity of their own: " << 100.0 * summary.depth_fallback_rate() << " %\n";
+      << "  joint depths: " << summary.depth_stats().body_part << " from their body part's interior, "
+      << summary.depth_stats().lookups << " per-pixel look-ups (report 3.3), of which "
+      << 100.0 * summary.depth_fallback_rate() << " % without a disparity of their own\n";
   return 0;
 }
 

@@ -39,7 +39,7 @@ std::vector<std::string> make_columns() {
   for (const char* name : {"speed_filtered_mps", "accel_filtered_mps2", "quality"}) columns.emplace_back(name);
   for (int i = 0; i < kJointCount; ++i) {
     const std::string name(kKeypointNames[static_cast<std::size_t>(i)]);
-    for (const char* suffix : {"_track", "_mx", "_my", "_mz"}) columns.push_back(name + suffix);
+    for (const char* suffix : {"_track", "_mu", "_mv", "_mx", "_my", "_mz"}) columns.push_back(name + suffix);
   }
   return columns;
 }
@@ -110,10 +110,15 @@ std::string_view track_name(TrackState state) {
 
 void write_track(RowWriter& row, const KeypointEstimate& k) {
   if (!k.found) {
-    row.empty(4);
+    row.empty(6);
     return;
   }
   row.text(track_name(k.track));
+  // The measured pixel: a predicted joint (not measured this frame) has none.
+  const bool pixel_measured = k.has_measured || k.track == TrackState::kUntracked;
+  const cv::Point2d& mp = k.has_measured ? k.measured_pixel : k.pixel;
+  row.number(mp.x, 2, pixel_measured);
+  row.number(mp.y, 2, pixel_measured);
   const bool measured = k.has_measured || (k.track == TrackState::kUntracked && k.depth != DepthSource::kNone);
   const cv::Point3d& m = k.has_measured ? k.measured_m : k.position_m;
   row.number(m.x, 4, measured);

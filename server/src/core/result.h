@@ -109,12 +109,16 @@ struct PersonResult {
 };
 
 // Counters of one frame's depth look-ups, so that the ROI fallback rate can be reported (report 4.3: 12 %).
+// How the joints got their depth: lookups counts the per-pixel look-ups of report 3.3 (direct, ROI average
+// or failed), body_depth the joints that took the person's depth for want of one, body_part the joints whose
+// depth came from the interior of their body part (pose/joint_depth.h), which need no per-pixel look-up.
 struct DepthLookupStats {
   int lookups = 0;
   int direct = 0;
   int roi_average = 0;
   int body_depth = 0;
   int failed = 0;
+  int body_part = 0;
 };
 
 struct FrameResult {

@@ -46,6 +46,7 @@ void visit_fields(segment::SegmentOptions& o, Visitor&& field) {
   field("min_person_fraction", o.min_person_fraction);
   field("memory_frames", o.memory_frames);
   field("background_peak_fraction", o.background_peak_fraction);
+  field("restore_feet", o.restore_feet);
 }
 
 template <typename Visitor>
@@ -57,6 +58,9 @@ void visit_fields(pose::PoseOptions& o, Visitor&& field) {
   field("min_elongation", o.min_elongation);
   field("min_leg_ratio", o.min_leg_ratio);
   field("foot_drop_ratio", o.foot_drop_ratio);
+  field("foot_radius_ratio", o.foot_radius_ratio);
+  field("foot_height_ratio", o.foot_height_ratio);
+  field("trailing_foot_ahead_ratio", o.trailing_foot_ahead_ratio);
   field("hip_inward_ratio", o.hip_inward_ratio);
   field("hip_inward_ratio_lateral", o.hip_inward_ratio_lateral);
   field("waist_offset_ratio", o.waist_offset_ratio);

@@ -54,6 +54,7 @@ void add_stats(core::DepthLookupStats& total, const core::DepthLookupStats& part
   total.roi_average += part.roi_average;
   total.body_depth += part.body_depth;
   total.failed += part.failed;
+  total.body_part += part.body_part;
 }
 
 }  // namespace

@@ -13,6 +13,7 @@ void RunSummary::add(const core::FrameResult& frame) {
   depth_.roi_average += frame.depth_stats.roi_average;
   depth_.body_depth += frame.depth_stats.body_depth;
   depth_.failed += frame.depth_stats.failed;
+  depth_.body_part += frame.depth_stats.body_part;
   if (frame.people.empty()) {
     ++level_counts_[0];
     last_track_point_.reset();
@@ -70,6 +71,7 @@ nlohmann::json RunSummary::to_json() const {
             {"roi_average", depth_.roi_average},
             {"body_depth", depth_.body_depth},
             {"failed", depth_.failed},
+            {"body_part", depth_.body_part},
             {"fallback_rate", depth_fallback_rate()}}}};
 }
 

@@ -1,5 +1,6 @@
 #include "pose/joint_finders.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "pose/moments.h"
@@ -71,9 +72,10 @@ std::array<std::optional<cv::Point>, 2> farthest_lower_pixels(const cv::Mat& mas
   return best;
 }
 
-cv::Point2d local_centroid(const cv::Mat& mask, const cv::Point& p, double radius_px) {
+cv::Point2d local_centroid(const cv::Mat& mask, const cv::Point& p, double radius_px, int first_row) {
   const int r = static_cast<int>(std::ceil(radius_px));
-  const cv::Rect window = cv::Rect(p.x - r, p.y - r, 2 * r + 1, 2 * r + 1) & cv::Rect(0, 0, mask.cols, mask.rows);
+  const int top = std::max(p.y - r, first_row);
+  const cv::Rect window = cv::Rect(p.x - r, top, 2 * r + 1, p.y + r + 1 - top) & cv::Rect(0, 0, mask.cols, mask.rows);
   const double r2 = radius_px * radius_px;
   double sx = 0, sy = 0, n = 0;
   for (int y = window.y; y < window.y + window.height; ++y) {

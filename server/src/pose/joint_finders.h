@@ -30,8 +30,8 @@ std::optional<cv::Point2d> march_to_edge(const cv::Mat& mask, const cv::Point2d&
 std::array<std::optional<cv::Point>, 2> farthest_lower_pixels(const cv::Mat& mask, const cv::Rect& bbox,
                                                               const cv::Point2d& com, int first_row);
 
-// Centroid of the mask's pixels within radius_px of p (p itself when none).
-cv::Point2d local_centroid(const cv::Mat& mask, const cv::Point& p, double radius_px);
+// Centroid of the mask's pixels within radius_px of p (p itself when none), only those at first_row or below.
+cv::Point2d local_centroid(const cv::Mat& mask, const cv::Point& p, double radius_px, int first_row = 0);
 
 // True when p lies on the outermost pixel ring of the image: a point there may be cut off by the frame.
 bool on_image_border(const cv::Mat& mask, const cv::Point& p);

@@ -136,6 +136,9 @@ void JointTracker::update_joint(Track& track, core::KeypointEstimate& joint, dou
       track.coasted = 0;
       joint.position_m = position_of(track.filter.statePost);
       joint.velocity_mps = velocity_of(track.filter.statePost);
+      // The filtered point's pixel: the image position is smoothed too (a frame's silhouette jitters by a
+      // couple of pixels); the measured pixel stays in measured_pixel.
+      joint.pixel = geometry_.project(joint.position_m);
       joint.track = TrackState::kFiltered;
       joint.confidence *= 1.0 - 0.5 * std::min(1.0, d2 / gate2);  // a measurement near the gate is less certain
       return;

@@ -62,6 +62,7 @@ std::vector<std::string> LimbOptions::validate() const {
   v.in_range("knee_height_ratio", knee_height_ratio, 0.1, 0.5);
   v.in_range("max_leg_width_ratio", max_leg_width_ratio, 0.02, 0.3);
   v.in_range("knee_inset_ratio", knee_inset_ratio, 0.0, 0.1);
+  v.in_range("edge_fattening_px", edge_fattening_px, 0.0, 20.0);
   v.in_range("shoulder_inset_ratio", shoulder_inset_ratio, 0.0, 0.1);
   v.in_range("shoulder_max_half_ratio", shoulder_max_half_ratio, 0.05, 0.5);
   v.in_range("shoulder_band_ratio", shoulder_band_ratio, 0.0, 0.1);
@@ -88,7 +89,8 @@ std::optional<cv::Point2d> find_knee(const cv::Mat& mask, const cv::Point2d& hip
   const double width_px = (high - low).dot(across) + 1.0;
   if (width_px <= options.max_leg_width_ratio * height_px) return 0.5 * (low + high);  // the leg's medial line
   // Both legs in one run: the knee lies just inside the edge on its own leg's side.
-  const double inset_px = std::min(options.knee_inset_ratio * height_px, 0.5 * width_px);
+  const double inset_px =
+      std::min(options.knee_inset_ratio * height_px + options.edge_fattening_px, 0.5 * width_px);
   return (guess - low).dot(across) < (high - guess).dot(across) ? low + across * inset_px : high - across * inset_px;
 }
 

@@ -4,7 +4,7 @@
 // - knees: at knee_height_ratio of the body's height above the silhouette's lowest row (the knee joint lies at
 //   0.285 of the height standing and a little higher with the knee bent), where the line from the leg's hip to
 //   its foot crosses that height, moved onto the medial line of the leg's silhouette run across the body there,
-//   or just inside the run's nearer edge when both legs form one wide run;
+//   or inside the run's nearer edge (by the edge's fattening and knee_inset_ratio) when both legs form one wide run;
 // - shoulders: at the neck's height, the silhouette's edges on either side moved inward by the shoulder's
 //   radius (a fraction of the height), which is right seen from the front, the side or in between; an edge
 //   farther than a front view allows is an arm held out and takes the other side's width;
@@ -27,9 +27,14 @@
 namespace smc::pose {
 
 struct LimbOptions {
-  double knee_height_ratio = 0.29;        // knee above the lowest row, body heights
-  double max_leg_width_ratio = 0.11;      // a wider run across the knee height holds both legs, body heights
-  double knee_inset_ratio = 0.035;        // knee inside a two-leg run's edge, body heights
+  double knee_height_ratio = 0.29;    // knee above the lowest row, body heights
+  double max_leg_width_ratio = 0.11;  // a wider run across the knee height holds both legs, body heights
+  // Knee centre inside a two-leg run's edge beyond the edge's fattening, body heights (fitted on the synthetic
+  // scenarios at 320x240 and 640x480; the knee's half width is about 0.03).
+  double knee_inset_ratio = 0.06;
+  // The silhouette's edge lies outside the body by about half the SAD window (4 px for 9x9) and the closing's
+  // radius (2 px): in pixels at any image size, so not a fraction of the height.
+  double edge_fattening_px = 6.0;
   double shoulder_inset_ratio = 0.04;     // shoulder joint inside the silhouette edge at the neck, body heights
   double shoulder_max_half_ratio = 0.17;  // a wider half width at the neck is an arm held out, body heights
   double shoulder_band_ratio = 0.02;      // rows above and below the neck searched for the widest, body heights

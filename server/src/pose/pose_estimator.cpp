@@ -24,7 +24,6 @@ constexpr double kHeadStartRatio = 0.25;        // the march may start this far 
 constexpr double kHipGapPx = 1.0;               // the hip scan must not jump over to a hanging arm
 constexpr double kMinHeadRiseRatio = 0.2;       // the head top lies at least this far above the waist
 constexpr double kHeadWindowRatio = 0.06;       // half width of the head search around its column, body heights
-constexpr double kFootRefineRatio = 0.05;       // radius of the foot centroid, in body heights
 constexpr double kSideDepthRadiusRatio = 0.04;  // ROI radius of the left/right depth comparison
 constexpr double kFootDepthRaiseRatio = 0.12;   // feet: depth compared on the shin, this far above the foot
 constexpr double kMinHalfWidthPx = 1.0;
@@ -36,6 +35,8 @@ using Pair = std::array<cv::Point2d, 2>;  // side candidates: index 0 at smaller
 // What model levels 2-5 are built from; each search only runs when the level below it is valid.
 struct Body {
   const cv::Mat& mask;
+  const cv::Mat& feet_mask;  // mask with the feet's lowest rows restored (segment::Silhouette::feet_mask)
+  cv::Rect feet_bbox;
   BodyRegions regions;
   cv::Point2d com;
   core::PrincipalAxis axis;
@@ -131,16 +132,27 @@ std::optional<cv::Point2d> find_head(const Body& body, const PoseOptions& option
   return offset;
 }
 
+// In a side view the trailing foot's outermost lower pixel is its heel (its toes point the way the body goes),
+// behind its foot point (ankle-toe midpoint): that foot, the one behind the other, moves ahead by shift_px.
+void move_trailing_foot_ahead(cv::Point2d& a, cv::Point2d& b, core::Direction direction, double shift_px) {
+  if (!core::is_lateral(direction)) return;
+  const double ahead = direction == core::Direction::kLeftToRight ? 1.0 : -1.0;
+  cv::Point2d& trailing = ahead * (a.x - b.x) <= 0 ? a : b;
+  trailing.x += ahead * shift_px;
+}
+
 std::optional<Pair> find_feet(const Body& body, const PoseOptions& options) {
   const std::array<std::optional<cv::Point>, 2> tips =
-      farthest_lower_pixels(body.mask, body.regions.bbox, body.com, body.regions.split_row);  // eq. 3.8, 3.9
+      farthest_lower_pixels(body.feet_mask, body.feet_bbox, body.com, body.regions.split_row);  // eq. 3.8, 3.9
+  const double radius_px = std::max(1.0, options.foot_radius_ratio * body.height_px);
+  const int foot_rows = static_cast<int>(std::lround(options.foot_height_ratio * body.height_px));
   Pair feet;
   for (std::size_t i = 0; i < 2; ++i) {
     // A foot on the frame's edge may be cut off: the true foot is not in the image.
-    if (!tips[i] || on_image_border(body.mask, *tips[i])) return std::nullopt;
-    feet[i] = local_centroid(body.mask, *tips[i], std::max(1.0, kFootRefineRatio * body.height_px));
-    // The floor removal takes the lowest part of a foot standing on it (the sole and the floor share its
-    // disparity): the foot point (ankle-toe midpoint) lies below what is left.
+    if (!tips[i] || on_image_border(body.feet_mask, *tips[i])) return std::nullopt;
+    // The foot's own pixels near the tip: the rows of the leg above the foot would pull the point up (most in a
+    // frontal view, where the shin stands right over the foot).
+    feet[i] = local_centroid(body.feet_mask, *tips[i], radius_px, tips[i]->y - foot_rows);
     feet[i].y += options.foot_drop_ratio * body.height_px;
     if (feet[i].y - body.com.y < options.min_leg_ratio * body.height_px) return std::nullopt;
   }
@@ -219,6 +231,7 @@ void emit(core::Skeleton& skeleton, Keypoint k, const cv::Point2d& pixel, const 
     e.position_m = *part;
     e.depth = core::DepthSource::kRoiAverage;
     e.confidence = kConfidenceDirect;
+    depth.count_body_part_depth();
     return;
   }
   if (k == Keypoint::kWaist && person.disparity_px > 0) {
@@ -257,7 +270,11 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   if (!person.found || person.mask.empty() || person.bbox.empty()) return skeleton;
   SMC_CHECK(person.mask.type() == CV_8UC1, "CV_8U silhouette mask expected");
   const cv::Rect bbox = person.bbox & cv::Rect(0, 0, person.mask.cols, person.mask.rows);
-  Body body{person.mask, body_regions(person.mask, bbox), {}, {}, {}, 0};
+  // The feet are searched in the mask with their lowest rows restored, when the segmentation gives one.
+  const bool feet_restored = !person.feet_mask.empty() && person.feet_mask.size() == person.mask.size();
+  const cv::Mat& feet_mask = feet_restored ? person.feet_mask : person.mask;
+  const cv::Rect feet_bbox = feet_restored ? person.feet_bbox & cv::Rect(0, 0, feet_mask.cols, feet_mask.rows) : bbox;
+  Body body{person.mask, feet_mask, feet_bbox, body_regions(person.mask, bbox), {}, {}, {}, 0};
   if (body.regions.whole.area_px <= 0) return skeleton;
   body.com = body.regions.whole.centroid;  // the waist (report 3.4, "Centre of Mass")
   body.height_px = bbox.height;
@@ -346,7 +363,7 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
                                  {point(Keypoint::kFootLeft), point(Keypoint::kFootRight)},
                                  body.height_px,
                                  lateral};
-    if (const std::optional<Limbs> limbs = find_limbs(person.mask, limb_inputs, LimbOptions{})) {
+    if (const std::optional<Limbs> limbs = find_limbs(body.feet_mask, limb_inputs, LimbOptions{})) {
       set(Keypoint::kKneeLeft, limbs->knees[0]);
       set(Keypoint::kKneeRight, limbs->knees[1]);
       set(Keypoint::kShoulderLeft, limbs->shoulders[0]);
@@ -364,6 +381,13 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
     for (const Keypoint k : {Keypoint::kWaist, Keypoint::kHipLeft, Keypoint::kHipRight}) {
       at[static_cast<std::size_t>(core::index_of(k))].x += behind * options_.waist_lean_ratio * body.height_px;
     }
+  }
+  // Likewise the trailing foot's heel: the limbs were found from the silhouette's own foot pixels (the knee on
+  // the line to them, the arms' sides from the feet's order).
+  if (level >= 4) {
+    move_trailing_foot_ahead(at[static_cast<std::size_t>(core::index_of(Keypoint::kFootLeft))],
+                             at[static_cast<std::size_t>(core::index_of(Keypoint::kFootRight))], direction,
+                             options_.trailing_foot_ahead_ratio * body.height_px);
   }
 
   skeleton.model_level = level;

@@ -33,9 +33,18 @@ struct PoseOptions {
   // offset: the blob follows the head where the principal axis leaves it at its side.
   double head_blob_weight = 0.5;
   double min_elongation = 1.5;  // principal axis needs an elongated region (report 3.4)
-  // Feet moved down by this fraction of the body height: the floor removal cuts the lowest ~10 cm of a foot
-  // standing on the floor (sole and floor share its disparity), so the lowest pixels left lie above the foot.
-  double foot_drop_ratio = 0.05;
+  // Feet moved down by this fraction of the body height. The floor removal cuts the lowest 10-20 cm of a foot
+  // standing on the floor (sole and floor share its disparity); the segmentation restores them for the feet
+  // (segment::Silhouette::feet_mask), so 0. A silhouette without them (segment.restore_feet off) needs ~0.05.
+  double foot_drop_ratio = 0.0;
+  // The foot point is the centroid of the silhouette within foot_radius_ratio of the body height of the lowest
+  // pixel farthest from the centre of mass (eq. 3.8, 3.9), only of its lowest foot_height_ratio rows: the
+  // foot and ankle (the ankle-toe midpoint lies about half that above the sole), not the shin above them.
+  double foot_radius_ratio = 0.09;
+  double foot_height_ratio = 0.06;
+  // Side views: the trailing foot's outermost pixel is its heel; the ankle-toe midpoint lies about 0.087 of
+  // the height ahead of it, part of which the centroid recovers. The rest, moved ahead along the walk.
+  double trailing_foot_ahead_ratio = 0.05;
   double min_leg_ratio = 0.3;  // a foot must lie this far below the waist, fraction of the body height
   // Seen from the side, the silhouette's centre of mass lies below the hip joints (the spread legs widen the
   // lower body); when walking parallel to the camera the waist is raised along the axis by this fraction of

@@ -13,6 +13,9 @@ std::vector<std::string> PoseOptions::validate() const {
   v.in_range("min_leg_ratio", min_leg_ratio, 0.0, 0.6);
   v.in_range("head_blob_weight", head_blob_weight, 0.0, 1.0);
   v.in_range("foot_drop_ratio", foot_drop_ratio, 0.0, 0.2);
+  v.in_range("foot_radius_ratio", foot_radius_ratio, 0.01, 0.3);
+  v.in_range("foot_height_ratio", foot_height_ratio, 0.01, 1.0);
+  v.in_range("trailing_foot_ahead_ratio", trailing_foot_ahead_ratio, 0.0, 0.2);
   v.in_range("hip_inward_ratio", hip_inward_ratio, 0.0, 1.0);
   v.in_range("hip_inward_ratio_lateral", hip_inward_ratio_lateral, 0.0, 1.0);
   v.in_range("waist_offset_ratio", waist_offset_ratio, 0.0, 0.2);

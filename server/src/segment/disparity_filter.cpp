@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include "segment/mask_stats.h"
 #include "stereo/matcher.h"
@@ -26,7 +27,73 @@ void clear(cv::Mat& buffer, const cv::Size& size, const cv::Rect& written) {
   }
 }
 
+// Fixed-point disparity below which a pixel lies within margin_m of the floor: height = H (d - d_floor) / d.
+struct FloorMarginRule {
+  double scale16 = 0;  // kDisparityScale * H / (H - margin)
+  FloorMarginRule(const FloorPlane& floor, double margin_m) {
+    const double camera_height_m = floor.camera_height_m();
+    scale16 = stereo::kDisparityScale * camera_height_m / (camera_height_m - std::min(margin_m, 0.5 * camera_height_m));
+  }
+  double threshold16(const FloorPlane& floor, int u, int v) const { return scale16 * floor.disparity_at(u, v); }
+};
+
+// The lowest row of each column of mask inside box (-1: none), index 0 at box.x.
+void column_bottoms(const cv::Mat& mask, const cv::Rect& box, std::vector<int>& bottoms) {
+  bottoms.assign(static_cast<std::size_t>(box.width), -1);
+  for (int v = box.y; v < box.y + box.height; ++v) {
+    const unsigned char* row = mask.ptr<unsigned char>(v) + box.x;
+    for (int i = 0; i < box.width; ++i) {
+      if (row[i] != 0) bottoms[static_cast<std::size_t>(i)] = v;
+    }
+  }
+}
+
+// The column's own disparity: the lowest valid one in the band among its max_gap_px + 1 lowest mask pixels
+// (the closing fills holes of the SAD disparity, so the lowest pixel itself may have none).
+std::optional<int> column_disparity16(const cv::Mat& disparity16, const cv::Mat& mask, int u, int bottom, int top,
+                                      const DisparityBand& band, int max_gap_px) {
+  for (int v = bottom; v >= std::max(top, bottom - max_gap_px); --v) {
+    const short d = disparity16.at<short>(v, u);
+    if (mask.at<unsigned char>(v, u) != 0 && band.contains(d)) return d;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
+
+cv::Rect restore_floor_contact(const cv::Mat& disparity16, const cv::Mat& person_mask, const cv::Rect& person_box,
+                               const DisparityBand& band, const FloorPlane& floor, double floor_margin_m,
+                               int max_gap_px, cv::Mat& feet_mask) {
+  const cv::Rect box = person_box & cv::Rect(0, 0, person_mask.cols, person_mask.rows);
+  if (box.empty() || band.empty() || !floor.valid()) return {};
+  const FloorMarginRule margin(floor, floor_margin_m);
+  const double tolerance16 = stereo::kDisparityScale * kFloorNoiseSigmas * floor.noise_px();
+  std::vector<int> bottoms;
+  column_bottoms(person_mask, box, bottoms);
+  int x0 = person_mask.cols, y0 = person_mask.rows, x1 = -1, y1 = -1;
+  for (int i = 0; i < box.width; ++i) {
+    const int u = box.x + i, bottom = bottoms[static_cast<std::size_t>(i)];
+    if (bottom < 0) continue;
+    const std::optional<int> own16 = column_disparity16(disparity16, person_mask, u, bottom, box.y, band, max_gap_px);
+    if (!own16) continue;
+    int last = bottom;  // the lowest pixel of the column so far
+    // No lower than the floor's row at the column's own disparity: a surface at that depth cannot reach under
+    // the floor, and the floor beyond it (whose disparities deviate smoothly from the plane, so that they pass
+    // the margin rule in runs) is not taken for the foot.
+    for (int v = bottom + 1; v < disparity16.rows && v - last <= max_gap_px + 1 &&
+                             stereo::kDisparityScale * floor.disparity_at(u, v) <= *own16;
+         ++v) {
+      const short d = disparity16.at<short>(v, u);
+      if (d <= 0) continue;  // no disparity: a gap, bridged when the surface goes on below it
+      if (!band.contains(d) || d < margin.threshold16(floor, u, v) || std::abs(d - *own16) > tolerance16) break;
+      for (int w = last + 1; w <= v; ++w) feet_mask.at<unsigned char>(w, u) = 255;
+      last = v;
+    }
+    if (last == bottom) continue;
+    x0 = std::min(x0, u), x1 = std::max(x1, u), y0 = std::min(y0, bottom + 1), y1 = std::max(y1, last);
+  }
+  return x1 < 0 ? cv::Rect() : cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+}
 
 DisparityBand band_around(double disparity_px, double depth_band_m, const stereo::RectifiedGeometry& geometry) {
   DisparityBand band;

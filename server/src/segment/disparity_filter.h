@@ -42,6 +42,18 @@ DisparityBand cut_before_background(const DisparityBand& band, double person_px,
                                     const stereo::RectifiedGeometry& geometry, double min_peak_fraction,
                                     std::vector<int>& histogram);
 
+// The floor removal also takes the lowest part of a foot standing on the floor: near its contact the foot's
+// disparity is the floor's, and the noise rule reaches kFloorNoiseSigmas * noise up from it (10-20 cm on a
+// noisy floor: the whole foot). Restores it under each column of the person's mask, from the column's lowest
+// pixel down to the floor's row at the column's own disparity at most: the pixels in the band that the
+// floor_margin_m rule alone keeps and whose disparity is the column's own within kFloorNoiseSigmas of the
+// floor's noise (the same surface: the floor seen under the crotch or a hand is much farther), across runs of
+// up to max_gap_px pixels without a disparity. Writes 255 into feet_mask, which holds the person already (image
+// size); returns the box of what it wrote (empty: nothing).
+cv::Rect restore_floor_contact(const cv::Mat& disparity16, const cv::Mat& person_mask, const cv::Rect& person_box,
+                               const DisparityBand& band, const FloorPlane& floor, double floor_margin_m,
+                               int max_gap_px, cv::Mat& feet_mask);
+
 class DisparityFilter {
  public:
   explicit DisparityFilter(int close_kernel_px);

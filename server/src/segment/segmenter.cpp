@@ -142,7 +142,33 @@ bool Segmenter::segment_from(const Seed& seed, const cv::Mat& motion, const cv::
       robust_disparity(disparity16, person_mask_, person.bbox, band, histogram_).value_or(seed.disparity_px);
   person.depth_m = geometry_.depth_at_disparity(person.disparity_px);
   person.mask = person_mask_;  // a header: valid until the next segment()
+  restore_feet(disparity16, band, floor, person);
   return true;
+}
+
+void Segmenter::restore_feet(const cv::Mat& disparity16, const DisparityBand& band, const FloorPlane* floor,
+                             Silhouette& person) {
+  if (!options_.restore_feet) {
+    person.feet_mask = cv::Mat();
+    person.feet_bbox = person.bbox;
+    return;
+  }
+  if (feet_mask_.size() != image_size_) {
+    feet_mask_ = cv::Mat::zeros(image_size_, CV_8UC1);
+  } else if (!feet_written_.empty()) {
+    feet_mask_(feet_written_).setTo(0);
+  }
+  person_mask_(person.bbox).copyTo(feet_mask_(person.bbox));
+  person.feet_bbox = person.bbox;
+  if (floor != nullptr) {
+    // The closing bridges holes of the SAD disparity this wide; the restored rows may have the same.
+    const int max_gap_px = options_.close_kernel_px / 2;
+    const cv::Rect restored = restore_floor_contact(disparity16, person_mask_, person.bbox, band, *floor,
+                                                    options_.floor_margin_m, max_gap_px, feet_mask_);
+    if (!restored.empty()) person.feet_bbox |= restored;
+  }
+  feet_written_ = person.feet_bbox;
+  person.feet_mask = feet_mask_;  // a header, like mask
 }
 
 const SegmentationResult& Segmenter::segment(const cv::Mat& left_gray, const DoubleFrameDifference& difference,

@@ -26,7 +26,10 @@
 namespace smc::segment {
 
 struct SegmentOptions {
-  int difference_threshold = 8;         // grey levels, eq. 2.7 threshold (raised above the noise)
+  // Grey levels, eq. 2.7's threshold: the least one; the frame difference raises it to 3 sigma of the image
+  // noise (segment/frame_difference.h). Above the noise, a higher floor only loses the small image motion of
+  // a person far away walking toward the camera (at 8, the first 1.5 m of a walk from 6 m were missed).
+  int difference_threshold = 5;
   double min_motion_fraction = 0.0005;  // motion pixels / image pixels below which there is no motion
   double max_motion_fraction = 0.4;     // above this the "motion" is a scene change (illumination): use memory
   double depth_band_m = 0.6;            // disparity band: person depth +- this (report 3.2 step 4)
@@ -40,6 +43,9 @@ struct SegmentOptions {
   // Report 5.1, a person near the background: a far surface in the band holding this share of the search
   // window's disparities outside the person cuts the band's far end (cut_before_background); 1 disables it.
   double background_peak_fraction = 0.15;
+  // The foot rows the floor removal takes are restored in Silhouette::feet_mask (restore_floor_contact); false:
+  // feet_mask is the mask.
+  bool restore_feet = true;
 
   std::vector<std::string> validate() const;
 };
@@ -52,6 +58,10 @@ struct Silhouette {
   double area_px = 0;
   double disparity_px = 0;  // person's disparity: interquartile mean of the mask's valid disparities
   double depth_m = 0;
+  // The mask with the feet's lowest rows, which the floor removal takes, restored (restore_floor_contact): for
+  // the feet only, since the rest of the model is tuned to the mask's centre of mass. Empty: use mask.
+  cv::Mat feet_mask;
+  cv::Rect feet_bbox;  // of feet_mask
 };
 
 struct SegmentationResult {
@@ -111,6 +121,8 @@ class Segmenter {
   bool memory_seed(Seed& seed) const;
   cv::Rect grown_window(const cv::Rect& box) const;  // box grown by search_margin * its height, clipped
   bool segment_from(const Seed& seed, const cv::Mat& motion, const cv::Mat& disparity16, Silhouette& person);
+  // Fills person.feet_mask and feet_bbox from the person's mask (in person_mask_).
+  void restore_feet(const cv::Mat& disparity16, const DisparityBand& band, const FloorPlane* floor, Silhouette& person);
 
   SegmentOptions options_;
   stereo::StereoOptions stereo_options_;
@@ -123,6 +135,8 @@ class Segmenter {
   cv::Mat previous_disparity16_;
   cv::Mat person_mask_;      // the silhouette's buffer, reused: zero outside person_written_
   cv::Rect person_written_;  // where the last select() may have written into person_mask_
+  cv::Mat feet_mask_;        // the silhouette with its feet restored, reused: zero outside feet_written_
+  cv::Rect feet_written_;
   std::vector<int> histogram_;
   SegmentationResult result_;
 };

@@ -46,6 +46,7 @@ class DepthLookup {
   const RectifiedGeometry& geometry() const { return geometry_; }
   const core::DepthLookupStats& stats() const { return stats_; }
   void count_body_depth_fallback() { ++stats_.body_depth; }
+  void count_body_part_depth() { ++stats_.body_part; }
 
  private:
   bool valid_at(int x, int y) const;

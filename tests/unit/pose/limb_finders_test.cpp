@@ -165,8 +165,10 @@ TEST(LimbFinders, KneesOfTouchingLegsLieInsideTheirOwnEdges) {
   const auto left = find_knee(mask, {150, 100}, {150, 178}, 179, {0, -1}, kHeight, LimbOptions{});
   const auto right = find_knee(mask, {170, 100}, {170, 178}, 179, {0, -1}, kHeight, LimbOptions{});
   ASSERT_TRUE(left && right);
-  EXPECT_NEAR(left->x, 140 + 0.035 * kHeight, 1.0);
-  EXPECT_NEAR(right->x, 180 - 0.035 * kHeight, 1.0);
+  // Inside each edge by the knee's half width and the silhouette's fattening.
+  const double inset_px = LimbOptions{}.knee_inset_ratio * kHeight + LimbOptions{}.edge_fattening_px;
+  EXPECT_NEAR(left->x, 140 + inset_px, 1.0);
+  EXPECT_NEAR(right->x, 180 - inset_px, 1.0);
   EXPECT_NEAR(left->y, 179 - 0.29 * kHeight, 1.0);
 }
 

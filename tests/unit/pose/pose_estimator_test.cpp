@@ -18,7 +18,8 @@ namespace {
 using core::Direction;
 using core::Keypoint;
 
-constexpr double kPersonPx = 8.375;  // 3.5 m from a 12 cm, f = 246 px rig, in 1/16 px steps
+constexpr double kPersonPx = 8.375;             // 3.5 m from a 12 cm, f = 246 px rig, in 1/16 px steps
+constexpr double kStickFigureHeightPx = 162.0;  // the stick figure's extent along its principal axis
 
 class PoseFixture : public ::testing::Test {
  protected:
@@ -162,11 +163,64 @@ TEST_F(PoseFixture, FeetOfAStickFigureAreAtItsFeet) {
   const test::StickFigure figure;
   const core::Skeleton s = estimate(test::draw_stick_figure(figure));  // stationary: left at larger x
   ASSERT_GE(s.model_level, 4);
-  // The extreme pixel is the outer corner of the sole; the refinement pulls it toward the foot's centre.
-  EXPECT_LE(cv::norm(s[Keypoint::kFootRight].pixel - cv::Point2d(figure.left_foot_centre)), 5.0)
+  // The extreme pixel is the outer corner of the sole; the refinement, the centroid of the foot's lowest
+  // foot_height_ratio rows near it, pulls it toward the leg's centre and half that height above the sole.
+  const cv::Point2d above_sole(0.0, 0.5 * PoseOptions{}.foot_height_ratio * kStickFigureHeightPx);
+  EXPECT_LE(cv::norm(s[Keypoint::kFootRight].pixel - (cv::Point2d(figure.left_foot_centre) - above_sole)), 2.5)
       << s[Keypoint::kFootRight].pixel;
-  EXPECT_LE(cv::norm(s[Keypoint::kFootLeft].pixel - cv::Point2d(figure.right_foot_centre)), 5.0)
+  EXPECT_LE(cv::norm(s[Keypoint::kFootLeft].pixel - (cv::Point2d(figure.right_foot_centre) - above_sole)), 2.5)
       << s[Keypoint::kFootLeft].pixel;
+}
+
+TEST_F(PoseFixture, FeetComeFromTheMaskWithTheFeetRestored) {
+  // The floor removal took the lowest rows of the legs from the mask; the segmentation gives them back in
+  // feet_mask, where the feet are searched; everything else still comes from the mask.
+  const test::StickFigure figure;
+  const cv::Mat whole = test::draw_stick_figure(figure);
+  cv::Mat cut = whole.clone();
+  constexpr int kCutRows = 10;
+  cut.rowRange(figure.left_foot_centre.y + 1 - kCutRows, cut.rows).setTo(0);
+  const core::Skeleton from_whole = estimate(whole);
+  const core::Skeleton from_cut = estimate(cut);
+  ASSERT_GE(from_whole.model_level, 4);
+  ASSERT_GE(from_cut.model_level, 4);
+  EXPECT_GT(from_whole[Keypoint::kFootLeft].pixel.y - from_cut[Keypoint::kFootLeft].pixel.y, kCutRows - 1.0);
+
+  person_ = segment::silhouette_from_mask(cut, kPersonPx, geometry_);
+  person_.feet_mask = whole;
+  person_.feet_bbox = cv::boundingRect(whole);
+  depth_.emplace(disparity_, geometry_, stereo::StereoOptions{}, person_.mask);
+  const core::Skeleton restored = PoseEstimator(PoseOptions{}).estimate(person_, *depth_, Direction::kStationary);
+  ASSERT_GE(restored.model_level, 4);
+  // Within a pixel: the centroid's radius and rows scale with the body height, the (shorter) mask's.
+  for (const Keypoint k : {Keypoint::kFootLeft, Keypoint::kFootRight}) {
+    EXPECT_LT(cv::norm(restored[k].pixel - from_whole[k].pixel), 1.0) << core::name_of(k);
+  }
+  EXPECT_EQ(restored[Keypoint::kWaist].pixel, from_cut[Keypoint::kWaist].pixel) << "the waist is the mask's";
+}
+
+TEST_F(PoseFixture, SideViewsMoveTheTrailingFootAhead) {
+  const cv::Mat mask = test::draw_stick_figure();
+  PoseOptions none;
+  none.trailing_foot_ahead_ratio = 0.0;
+  const auto feet_x = [](const core::Skeleton& s) {
+    const double a = s[Keypoint::kFootLeft].pixel.x, b = s[Keypoint::kFootRight].pixel.x;
+    return std::pair(std::min(a, b), std::max(a, b));
+  };
+  const auto [back, front] = feet_x(estimate(mask, none, Direction::kLeftToRight));
+  const double shift_px = PoseOptions{}.trailing_foot_ahead_ratio * kStickFigureHeightPx;
+  // Walking toward larger x the trailing foot is the one at the smaller x; the leading foot stays.
+  const auto [back_moved, front_kept] = feet_x(estimate(mask, PoseOptions{}, Direction::kLeftToRight));
+  EXPECT_NEAR(back_moved - back, shift_px, 0.5);
+  EXPECT_DOUBLE_EQ(front_kept, front);
+  // Walking toward smaller x it is the one at the larger x, moved toward smaller x.
+  const auto [front_rl, back_rl] = feet_x(estimate(mask, none, Direction::kRightToLeft));
+  const auto [front_kept_rl, back_moved_rl] = feet_x(estimate(mask, PoseOptions{}, Direction::kRightToLeft));
+  EXPECT_DOUBLE_EQ(front_kept_rl, front_rl);
+  EXPECT_NEAR(back_rl - back_moved_rl, shift_px, 0.5);
+  // Facing the camera neither foot trails.
+  EXPECT_EQ(feet_x(estimate(mask, PoseOptions{}, Direction::kFrontToBack)),
+            feet_x(estimate(mask, none, Direction::kFrontToBack)));
 }
 
 TEST_F(PoseFixture, FeetOfAnInvertedVAreAtItsTips) {

@@ -1,6 +1,8 @@
 #include "segment/disparity_filter.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "unit/segment/test_geometry.h"
 
@@ -67,6 +69,51 @@ TEST(DisparityFilter, RemovesANoisyFloorButKeepsWhatStandsOnIt) {
   // The person loses only its lowest rows: 1.5 sigma = 0.45 px of disparity is ~7 cm, 5 rows at 3.7 m.
   EXPECT_GE(cv::countNonZero(region(person)), 40 * (120 - 8));
   EXPECT_EQ(cv::countNonZero(region(cv::Rect(140, 80, 40, 100))), 40 * 100);
+}
+
+// The noise rule takes the legs' lowest rows with the floor (their disparity is the floor's near the contact);
+// restore_floor_contact gives them back down to where the 4 cm rule alone would cut, and takes nothing of the
+// floor seen between the legs, far behind their disparity.
+TEST(RestoreFloorContact, GivesTheLegsBackTheirLowestRowsButNotTheFloorBetweenThem) {
+  const stereo::RectifiedGeometry g = test::make_geometry();
+  constexpr double kCameraHeightM = 1.2;
+  cv::Mat d = test::constant_disparity(g.image_size, 3.0);
+  cv::RNG rng(9);
+  for (int v = 0; v < d.rows; ++v) {
+    const double floor_px = g.baseline_m * (v - g.cy) / kCameraHeightM;
+    if (floor_px < 3.0) continue;
+    for (int u = 0; u < d.cols; ++u) d.at<short>(v, u) = test::to_fixed(floor_px + rng.gaussian(0.3));
+  }
+  const cv::Rect torso(140, 80, 40, 70), left_leg(140, 150, 15, 50), right_leg(165, 150, 15, 50);  // to row 199
+  const cv::Rect between(155, 150, 10, 50);
+  cv::Mat person = cv::Mat::zeros(d.size(), CV_8UC1);
+  for (const cv::Rect& part : {torso, left_leg, right_leg}) {
+    d(part).setTo(test::to_fixed(8.0));
+    person(part).setTo(255);
+  }
+  FloorPlane floor;
+  ASSERT_TRUE(floor.update(d, g, torso | left_leg | right_leg, 1));
+  const DisparityBand band = band_around(8.0, 0.6, g);
+  DisparityFilter filter(5);
+  cv::Mat mask;
+  cv::bitwise_and(filter.filter(d, cv::Rect(80, 40, 160, 200), band, &floor, 0.04), person, mask);
+  const cv::Rect box = cv::boundingRect(mask);
+  ASSERT_LT(box.y + box.height - 1, 195) << "the noise rule took the lowest rows";
+
+  cv::Mat feet = mask.clone();
+  const cv::Rect restored = restore_floor_contact(d, mask, box, band, floor, 0.04, 2, feet);
+  ASSERT_FALSE(restored.empty());
+  // 1.2 (8 - d_floor) / 8 >= 0.04 down to row 197: the rows the 4 cm rule keeps.
+  constexpr int kLowestKeptRow = 197;
+  EXPECT_EQ(restored.y + restored.height - 1, kLowestKeptRow);
+  for (const cv::Rect& leg : {left_leg, right_leg}) {
+    const cv::Rect kept(leg.x, leg.y, leg.width, kLowestKeptRow - leg.y + 1);
+    EXPECT_EQ(cv::countNonZero(feet(kept)), kept.area());
+  }
+  cv::Mat added = feet - mask;
+  EXPECT_EQ(cv::countNonZero(added(between)), 0) << "the floor under the crotch";
+  for (const cv::Rect& part : {torso, left_leg, right_leg}) added(part).setTo(0);
+  EXPECT_EQ(cv::countNonZero(added), 0) << "nothing outside the person";
 }
 
 // Report 5.1: a wall 0.5 m behind the person lies in the band (+- 0.6 m) and would join the silhouette.
