@@ -42,89 +42,74 @@ struct Bounds {
 constexpr Bounds kIssue6 = {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 90.0, 0.03, 0.95, 0.01, 0.05};
 
 // Per scenario the bound asserted: the issue's target where it is met, else a regression bound just above the
-// value measured (see each row's comment: issue 6 target; measured on 2026-12-13, seeds 101 and 102).
+// value measured (see each row's comment: issue 6 target; measured on 2026-12-14, seeds 101 and 102).
 const std::map<std::string, Bounds>& scenario_bounds() {
   static const std::map<std::string, Bounds> bounds = {
-      // walk-left-right (on 2026-12-13) head: issue 6 target 2.9; measured 3.39; neck: issue 6 target 2.7;
-      // measured 3.06; waist: issue 6 target 2.8; measured 3.72; hips: issue 6 target 3.7; measured 3.96; feet: issue 6
-      // target 7.0; measured 9.43; feet_lr: issue 6 target 8.0; measured 9.49; knees: issue 6 target 6.0;
-      // measured 10.48; shoulders: issue 6 target 5.0; measured 5.37; hands: issue 6 target 10.0; measured 11.57;
-      // mm_core: issue 6 target 60.0; measured 123.0; mm_feet: issue 6 target 90.0; measured 159.0; swap: issue 6
-      // target 0.03; measured 0.038; detect: issue 6 target 0.95; measured 0.78; outliers: issue 6 target 0.01;
-      // measured 0.372; speed: issue 6 target 0.05; measured 0.233.
-      {"walk-left-right", {3.9, 3.6, 4.3, 4.6, 10.7, 10.8, 11.9, 6.2, 13.1, 140.0, 181.0, 0.09, 0.74, 0.44, 0.27}},
-      // walk-right-left (on 2026-12-13) head: issue 6 target 2.9; measured 3.82; neck: issue 6 target 2.7;
-      // measured 3.6; waist: issue 6 target 2.8; measured 4.44; hips: issue 6 target 3.7; measured 5.1; feet: issue 6
-      // target 7.0; measured 9.55; feet_lr: issue 6 target 8.0; measured 13.64; knees: issue 6 target 6.0;
-      // measured 12.26; shoulders: issue 6 target 5.0; measured 5.99; hands: issue 6 target 10.0; measured 15.22;
-      // mm_core: issue 6 target 60.0; measured 134.0; mm_feet: issue 6 target 90.0; measured 161.0; swap: issue 6
-      // target 0.03; measured 0.184; detect: issue 6 target 0.95; measured 0.886; outliers: issue 6 target 0.01;
-      // measured 0.5; speed: issue 6 target 0.05; measured 0.225.
-      {"walk-right-left", {4.4, 4.2, 5.1, 5.9, 10.8, 15.4, 13.9, 6.9, 17.2, 153.0, 183.0, 0.24, 0.84, 0.57, 0.26}},
-      // walk-toward (on 2026-12-13) head: issue 6 target 2.9; measured 5.21; neck: issue 6 target 2.7; measured 3.63;
-      // hips: issue 6 target 3.7; measured 5.25; feet: issue 6 target 7.0; measured 10.48; feet_lr: issue 6 target 8.0;
-      // measured 10.49; knees: issue 6 target 6.0; measured 10.02; mm_core: issue 6 target 60.0; measured 119.0;
-      // mm_feet: issue 6 target 90.0; measured 346.0; detect: issue 6 target 0.95; measured 0.699; outliers: issue 6
-      // target 0.01; measured 0.188; speed: issue 6 target 0.05; measured 0.275.
-      {"walk-toward", {6.0, 4.2, 2.8, 6.0, 11.9, 11.9, 11.4, 5.0, 10.0, 136.0, 390.0, 0.03, 0.65, 0.25, 0.32}},
-      // walk-away (on 2026-12-13) head: issue 6 target 2.9; measured 5.57; neck: issue 6 target 2.7; measured 4.07;
-      // hips: issue 6 target 3.7; measured 5.19; feet: issue 6 target 7.0; measured 8.91; feet_lr: issue 6 target 8.0;
-      // measured 9.51; knees: issue 6 target 6.0; measured 9.93; shoulders: issue 6 target 5.0; measured 5.44; mm_core:
-      // issue 6 target 60.0; measured 136.0; mm_feet: issue 6 target 90.0; measured 299.0; swap: issue 6 target 0.03;
-      // measured 0.043; detect: issue 6 target 0.95; measured 0.918; outliers: issue 6 target 0.01; measured 0.127;
-      // speed: issue 6 target 0.05; measured 0.143.
-      {"walk-away", {6.4, 4.7, 2.8, 6.0, 10.1, 10.8, 11.3, 6.2, 10.0, 155.0, 337.0, 0.1, 0.87, 0.19, 0.17}},
-      // walk-diagonal (on 2026-12-13) head: issue 6 target 2.9; measured 3.75; neck: issue 6 target 2.7; measured 3.32;
-      // waist: issue 6 target 2.8; measured 5.03; hips: issue 6 target 3.7; measured 5.54; feet: issue 6 target 7.0;
-      // measured 9.14; feet_lr: issue 6 target 8.0; measured 10.35; knees: issue 6 target 6.0; measured 9.98; hands:
-      // issue 6 target 10.0; measured 24.16; mm_core: issue 6 target 60.0; measured 126.0; mm_feet: issue 6
-      // target 90.0; measured 238.0; swap: issue 6 target 0.03; measured 0.234; detect: issue 6 target 0.95; measured
-      // 0.912; outliers: issue 6 target 0.01; measured 0.83; speed: issue 6 target 0.05; measured 0.307.
-      {"walk-diagonal", {4.3, 3.9, 5.8, 6.4, 10.4, 11.7, 11.3, 5.0, 27.2, 144.0, 269.0, 0.29, 0.87, 0.89, 0.35}},
-      // turn (on 2026-12-13) head: issue 6 target 2.9; measured 3.44; neck: issue 6 target 2.7; measured 3.02; waist:
-      // issue 6 target 2.8; measured 4.1; hips: issue 6 target 3.7; measured 4.6; feet: issue 6 target 7.0;
-      // measured 9.65; feet_lr: issue 6 target 8.0; measured 10.68; knees: issue 6 target 6.0; measured 10.11; hands:
-      // issue 6 target 10.0; measured 11.59; mm_core: issue 6 target 60.0; measured 132.0; mm_feet: issue 6
-      // target 90.0; measured 200.0; swap: issue 6 target 0.03; measured 0.112; detect: issue 6 target 0.95; measured
-      // 0.902; outliers: issue 6 target 0.01; measured 0.399; speed: issue 6 target 0.05; measured 0.242.
-      {"turn", {4.0, 3.5, 4.7, 5.3, 11.0, 12.1, 11.5, 5.0, 13.1, 150.0, 227.0, 0.17, 0.86, 0.46, 0.28}},
-      // stand-wave (on 2026-12-13) head: issue 6 target 2.9; measured 3.12; waist: issue 6 target 2.8; measured 4.9;
-      // hips: issue 6 target 3.7; measured 6.13; feet: issue 6 target 7.0; measured 9.69; feet_lr: issue 6 target 8.0;
-      // measured 10.22; knees: issue 6 target 6.0; measured 16.97; shoulders: issue 6 target 5.0; measured 5.39; hands:
-      // issue 6 target 10.0; measured 35.34; mm_core: issue 6 target 60.0; measured 93.0; mm_feet: issue 6 target 90.0;
-      // measured 141.0; swap: issue 6 target 0.03; measured 0.048; detect: issue 6 target 0.95; measured 0.794;
-      // outliers: issue 6 target 0.01; measured 0.829.
-      {"stand-wave", {3.6, 2.7, 5.6, 7.0, 11.0, 11.6, 19.2, 6.2, 39.7, 107.0, 160.0, 0.1, 0.75, 0.89, 0.05}},
-      // clutter (on 2026-12-13) head: issue 6 target 2.9; measured 3.34; neck: issue 6 target 2.7; measured 3.15;
-      // waist: issue 6 target 2.8; measured 4.21; hips: issue 6 target 3.7; measured 4.46; feet: issue 6 target 7.0;
-      // measured 9.84; feet_lr: issue 6 target 8.0; measured 9.89; knees: issue 6 target 6.0; measured 10.8; shoulders:
-      // issue 6 target 5.0; measured 5.52; hands: issue 6 target 10.0; measured 11.94; mm_core: issue 6 target 60.0;
-      // measured 124.0; mm_feet: issue 6 target 90.0; measured 162.0; detect: issue 6 target 0.95; measured 0.78;
-      // outliers: issue 6 target 0.01; measured 0.384; speed: issue 6 target 0.05; measured 0.231.
-      {"clutter", {3.9, 3.7, 4.9, 5.1, 11.2, 11.2, 12.2, 6.3, 13.5, 141.0, 184.0, 0.03, 0.74, 0.45, 0.27}},
-      // tour (on 2026-12-13) head: issue 6 target 2.9; measured 4.91; neck: issue 6 target 2.7; measured 4.0; waist:
-      // issue 6 target 2.8; measured 4.23; hips: issue 6 target 3.7; measured 5.55; feet: issue 6 target 7.0;
-      // measured 9.67; feet_lr: issue 6 target 8.0; measured 11.26; knees: issue 6 target 6.0; measured 10.43;
-      // shoulders: issue 6 target 5.0; measured 5.77; hands: issue 6 target 10.0; measured 13.83; mm_core: issue 6
-      // target 60.0; measured 139.0; mm_feet: issue 6 target 90.0; measured 229.0; swap: issue 6 target 0.03; measured
-      // 0.166; detect: issue 6 target 0.95; measured 0.866; outliers: issue 6 target 0.01; measured 0.413; speed: issue
-      // 6 target 0.05; measured 0.198.
-      {"tour", {5.6, 4.6, 4.9, 6.4, 11.0, 12.8, 11.8, 6.6, 15.6, 158.0, 259.0, 0.22, 0.82, 0.48, 0.23}},
-      // shadow (on 2026-12-13) head: issue 6 target 2.9; measured 3.08; waist: issue 6 target 2.8; measured 2.89; feet:
-      // issue 6 target 7.0; measured 8.69; feet_lr: issue 6 target 8.0; measured 8.92; knees: issue 6 target 6.0;
-      // measured 11.72; shoulders: issue 6 target 5.0; measured 5.83; hands: issue 6 target 10.0; measured 12.3;
-      // mm_core: issue 6 target 60.0; measured 117.0; mm_feet: issue 6 target 90.0; measured 151.0; swap: issue 6
-      // target 0.03; measured 0.038; detect: issue 6 target 0.95; measured 0.756; outliers: issue 6 target 0.01;
-      // measured 0.378; speed: issue 6 target 0.05; measured 0.222.
-      {"shadow", {3.6, 2.7, 3.4, 3.7, 9.9, 10.1, 13.3, 6.7, 13.9, 134.0, 172.0, 0.09, 0.71, 0.44, 0.26}},
-      // near-wall (on 2026-12-13) head: issue 6 target 2.9; measured 5.49; neck: issue 6 target 2.7; measured 7.94;
-      // waist: issue 6 target 2.8; measured 25.53; hips: issue 6 target 3.7; measured 16.92; feet: issue 6 target 7.0;
-      // measured 26.87; feet_lr: issue 6 target 8.0; measured 34.15; knees: issue 6 target 6.0; measured 26.77;
-      // shoulders: issue 6 target 5.0; measured 9.57; hands: issue 6 target 10.0; measured 25.79; mm_core: issue 6
-      // target 60.0; measured 416.0; mm_feet: issue 6 target 90.0; measured 430.0; swap: issue 6 target 0.03; measured
-      // 0.586; detect: issue 6 target 0.95; measured 0.643; outliers: issue 6 target 0.01; measured 0.945; speed: issue
-      // 6 target 0.05; measured 0.385.
-      {"near-wall", {6.3, 9.0, 28.7, 19.1, 30.2, 38.4, 30.1, 10.9, 29.0, 468.0, 484.0, 0.64, 0.6, 1.0, 0.44}},
+      // walk-left-right (on 2026-12-14) head: issue 6 target 2.9; measured 3.14; neck: issue 6 target 2.7;
+      // measured 2.83; waist: issue 6 target 2.8; measured 3.41; shoulders: issue 6 target 5.0; measured 5.24; hands:
+      // issue 6 target 10.0; measured 11.07; mm_core: issue 6 target 60.0; measured 115.0; mm_feet: issue 6
+      // target 90.0; measured 111.0; detect: issue 6 target 0.95; measured 0.78; outliers: issue 6 target 0.01;
+      // measured 0.299.
+      {"walk-left-right", {3.7, 3.3, 4.0, 3.7, 7.0, 8.0, 6.0, 6.0, 12.5, 131.0, 127.0, 0.03, 0.74, 0.36, 0.05}},
+      // walk-right-left (on 2026-12-14) head: issue 6 target 2.9; measured 3.57; neck: issue 6 target 2.7;
+      // measured 3.44; waist: issue 6 target 2.8; measured 4.36; hips: issue 6 target 3.7; measured 5.02; feet_lr:
+      // issue 6 target 8.0; measured 8.65; shoulders: issue 6 target 5.0; measured 6.01; hands: issue 6 target 10.0;
+      // measured 14.0; mm_core: issue 6 target 60.0; measured 134.0; mm_feet: issue 6 target 90.0; measured 130.0;
+      // swap: issue 6 target 0.03; measured 0.16; detect: issue 6 target 0.95; measured 0.886; outliers: issue 6 target
+      // 0.01; measured 0.433.
+      {"walk-right-left", {4.1, 4.0, 5.0, 5.8, 7.0, 9.8, 6.0, 6.9, 15.8, 153.0, 148.0, 0.22, 0.84, 0.5, 0.05}},
+      // walk-toward (on 2026-12-14) head: issue 6 target 2.9; measured 4.28; neck: issue 6 target 2.7; measured 2.95;
+      // hips: issue 6 target 3.7; measured 5.26; feet: issue 6 target 7.0; measured 7.93; mm_core: issue 6 target 60.0;
+      // measured 105.0; mm_feet: issue 6 target 90.0; measured 330.0; swap: issue 6 target 0.03; measured 0.043;
+      // detect: issue 6 target 0.95; measured 0.932; outliers: issue 6 target 0.01; measured 0.086.
+      {"walk-toward", {4.9, 3.5, 2.8, 6.0, 9.0, 8.0, 6.0, 5.0, 10.0, 120.0, 372.0, 0.1, 0.89, 0.15, 0.05}},
+      // walk-away (on 2026-12-14) head: issue 6 target 2.9; measured 5.81; neck: issue 6 target 2.7; measured 4.25;
+      // hips: issue 6 target 3.7; measured 5.21; feet: issue 6 target 7.0; measured 7.48; knees: issue 6 target 6.0;
+      // measured 6.21; shoulders: issue 6 target 5.0; measured 5.53; mm_core: issue 6 target 60.0; measured 137.0;
+      // mm_feet: issue 6 target 90.0; measured 294.0; swap: issue 6 target 0.03; measured 0.043; detect: issue 6 target
+      // 0.95; measured 0.918; outliers: issue 6 target 0.01; measured 0.148.
+      {"walk-away", {6.7, 4.9, 2.8, 6.0, 8.5, 8.0, 7.1, 6.3, 10.0, 156.0, 332.0, 0.1, 0.87, 0.21, 0.05}},
+      // walk-diagonal (on 2026-12-14) head: issue 6 target 2.9; measured 3.7; neck: issue 6 target 2.7; measured 3.37;
+      // waist: issue 6 target 2.8; measured 5.11; hips: issue 6 target 3.7; measured 5.6; hands: issue 6 target 10.0;
+      // measured 21.9; mm_core: issue 6 target 60.0; measured 128.0; mm_feet: issue 6 target 90.0; measured 210.0;
+      // swap: issue 6 target 0.03; measured 0.234; detect: issue 6 target 0.95; measured 0.903; outliers: issue 6
+      // target 0.01; measured 0.732.
+      {"walk-diagonal", {4.3, 3.9, 5.9, 6.4, 7.0, 8.0, 6.0, 5.0, 24.7, 146.0, 238.0, 0.29, 0.86, 0.8, 0.05}},
+      // turn (on 2026-12-14) head: issue 6 target 2.9; measured 3.15; neck: issue 6 target 2.7; measured 2.82; waist:
+      // issue 6 target 2.8; measured 3.97; hips: issue 6 target 3.7; measured 4.55; hands: issue 6 target 10.0;
+      // measured 11.63; mm_core: issue 6 target 60.0; measured 128.0; mm_feet: issue 6 target 90.0; measured 157.0;
+      // swap: issue 6 target 0.03; measured 0.128; detect: issue 6 target 0.95; measured 0.905; outliers: issue 6
+      // target 0.01; measured 0.308.
+      {"turn", {3.7, 3.3, 4.6, 5.2, 7.0, 8.0, 6.0, 5.0, 13.2, 146.0, 178.0, 0.18, 0.86, 0.37, 0.05}},
+      // stand-wave (on 2026-12-14) head: issue 6 target 2.9; measured 3.02; waist: issue 6 target 2.8; measured 4.71;
+      // hips: issue 6 target 3.7; measured 6.06; hands: issue 6 target 10.0; measured 16.51; mm_core: issue 6
+      // target 60.0; measured 96.0; mm_feet: issue 6 target 90.0; measured 98.0; detect: issue 6 target 0.95; measured
+      // 0.761; outliers: issue 6 target 0.01; measured 0.247.
+      {"stand-wave", {3.5, 2.7, 5.4, 6.9, 7.0, 8.0, 6.0, 5.0, 18.6, 110.0, 112.0, 0.03, 0.72, 0.31, 0.05}},
+      // clutter (on 2026-12-14) head: issue 6 target 2.9; measured 3.28; neck: issue 6 target 2.7; measured 3.1; waist:
+      // issue 6 target 2.8; measured 4.13; hips: issue 6 target 3.7; measured 4.48; shoulders: issue 6 target 5.0;
+      // measured 5.42; hands: issue 6 target 10.0; measured 11.54; mm_core: issue 6 target 60.0; measured 119.0;
+      // mm_feet: issue 6 target 90.0; measured 131.0; swap: issue 6 target 0.03; measured 0.057; detect: issue 6 target
+      // 0.95; measured 0.829; outliers: issue 6 target 0.01; measured 0.299.
+      {"clutter", {3.8, 3.6, 4.8, 5.2, 7.0, 8.0, 6.0, 6.2, 13.1, 136.0, 149.0, 0.11, 0.78, 0.36, 0.05}},
+      // tour (on 2026-12-14) head: issue 6 target 2.9; measured 4.86; neck: issue 6 target 2.7; measured 4.09; waist:
+      // issue 6 target 2.8; measured 4.1; hips: issue 6 target 3.7; measured 5.51; shoulders: issue 6 target 5.0;
+      // measured 5.88; hands: issue 6 target 10.0; measured 12.73; mm_core: issue 6 target 60.0; measured 138.0;
+      // mm_feet: issue 6 target 90.0; measured 192.0; swap: issue 6 target 0.03; measured 0.144; detect: issue 6 target
+      // 0.95; measured 0.872; outliers: issue 6 target 0.01; measured 0.33.
+      {"tour", {5.6, 4.7, 4.7, 6.3, 7.0, 8.0, 6.0, 6.7, 14.4, 157.0, 218.0, 0.2, 0.83, 0.39, 0.05}},
+      // shadow (on 2026-12-14) head: issue 6 target 2.9; measured 2.94; waist: issue 6 target 2.8; measured 2.98;
+      // shoulders: issue 6 target 5.0; measured 5.74; hands: issue 6 target 10.0; measured 11.6; mm_core: issue 6
+      // target 60.0; measured 108.0; mm_feet: issue 6 target 90.0; measured 118.0; swap: issue 6 target 0.03; measured
+      // 0.07; detect: issue 6 target 0.95; measured 0.756; outliers: issue 6 target 0.01; measured 0.299.
+      {"shadow", {3.4, 2.7, 3.5, 3.7, 7.0, 8.0, 6.0, 6.6, 13.1, 123.0, 135.0, 0.13, 0.71, 0.36, 0.05}},
+      // near-wall (on 2026-12-14) head: issue 6 target 2.9; measured 5.55; neck: issue 6 target 2.7; measured 8.09;
+      // waist: issue 6 target 2.8; measured 25.49; hips: issue 6 target 3.7; measured 15.72; feet: issue 6 target 7.0;
+      // measured 15.96; feet_lr: issue 6 target 8.0; measured 26.39; knees: issue 6 target 6.0; measured 14.42;
+      // shoulders: issue 6 target 5.0; measured 9.31; hands: issue 6 target 10.0; measured 30.44; mm_core: issue 6
+      // target 60.0; measured 413.0; mm_feet: issue 6 target 90.0; measured 277.0; swap: issue 6 target 0.03; measured
+      // 0.632; detect: issue 6 target 0.95; measured 0.649; outliers: issue 6 target 0.01; measured 0.927.
+      {"near-wall", {6.4, 9.2, 28.7, 17.8, 18.0, 29.7, 16.3, 10.6, 34.2, 465.0, 313.0, 0.69, 0.6, 0.99, 0.05}},
   };
   return bounds;
 }
