@@ -89,13 +89,12 @@ std::optional<cv::Point2d> find_knee(const cv::Mat& mask, const cv::Point2d& hip
   const double width_px = (high - low).dot(across) + 1.0;
   if (width_px <= options.max_leg_width_ratio * height_px) return 0.5 * (low + high);  // the leg's medial line
   // Both legs in one run: the knee lies just inside the edge on its own leg's side.
-  const double inset_px =
-      std::min(options.knee_inset_ratio * height_px + options.edge_fattening_px, 0.5 * width_px);
+  const double inset_px = std::min(options.knee_inset_ratio * height_px + options.edge_fattening_px, 0.5 * width_px);
   return (guess - low).dot(across) < (high - guess).dot(across) ? low + across * inset_px : high - across * inset_px;
 }
 
 std::optional<std::array<cv::Point2d, 2>> find_shoulders(const cv::Mat& mask, const cv::Point2d& neck,
-                                                         const cv::Point2d& up, double height_px,
+                                                         const cv::Point2d& up, double height_px, double side_share,
                                                          const LimbOptions& options) {
   if (!near_inside(mask, neck)) return std::nullopt;
   const cv::Point2d across = across_of(up);
@@ -116,7 +115,9 @@ std::optional<std::array<cv::Point2d, 2>> find_shoulders(const cv::Mat& mask, co
     if (held_out[side]) half[side] = held_out[1 - side] ? front_half_px : half[1 - side];
   }
   if (half[0] <= 0.0 && half[1] <= 0.0) return std::nullopt;
-  const double inset_px = options.shoulder_inset_ratio * height_px;
+  // Seen from the side the edges are the chest and the back, fattened by the SAD window like every edge; seen
+  // from the front, shoulder_inset_ratio (fitted there) already holds it.
+  const double inset_px = options.shoulder_inset_ratio * height_px + side_share * options.edge_fattening_px;
   return std::array<cv::Point2d, 2>{neck - across * std::max(0.0, half[0] - inset_px),
                                     neck + across * std::max(0.0, half[1] - inset_px)};
 }
@@ -221,7 +222,8 @@ std::optional<Limbs> find_limbs(const cv::Mat& mask, const LimbInputs& in, const
     if (!knee) return std::nullopt;
     limbs.knees[side] = *knee;
   }
-  const std::optional<std::array<cv::Point2d, 2>> shoulders = find_shoulders(mask, in.neck, up, in.height_px, options);
+  const std::optional<std::array<cv::Point2d, 2>> shoulders =
+      find_shoulders(mask, in.neck, up, in.height_px, in.side_share, options);
   const std::optional<std::array<cv::Point2d, 2>> hands =
       find_hands(mask, in.neck, in.waist, in.head, up, in.height_px, options);
   if (!shoulders || !hands) return std::nullopt;

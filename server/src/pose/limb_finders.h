@@ -6,8 +6,9 @@
 //   its foot crosses that height, moved onto the medial line of the leg's silhouette run across the body there,
 //   or inside the run's nearer edge (by the edge's fattening and knee_inset_ratio) when both legs form one wide run;
 // - shoulders: at the neck's height, the silhouette's edges on either side moved inward by the shoulder's
-//   radius (a fraction of the height), which is right seen from the front, the side or in between; an edge
-//   farther than a front view allows is an arm held out and takes the other side's width;
+//   radius (a fraction of the height), and seen from the side (where those edges are the chest and the back)
+//   by the edge's fattening too; an edge farther than a front view allows is an arm held out and takes the
+//   other side's width;
 // - hands: in the band of heights where hanging or swinging hands are, the silhouette's outermost pixel on each
 //   side of the body's axis, moved inward by half a hand's width; a hand raised above the shoulders (clear of
 //   the head) is the highest pixel of its arm, one held out level with them the outermost, each moved onto
@@ -53,6 +54,10 @@ struct LimbInputs {
   std::array<cv::Point2d, 2> hips, feet;
   double height_px = 0.0;  // the body's extent along its axis
   bool side_view = false;  // walking parallel to the camera
+  // How much of the view is from the side, 0..1: x^4 of the unit heading on the floor (1 walking parallel to
+  // the camera, 0 toward or away; the fourth power because on a diagonal the edges at the neck are still mostly
+  // the shoulders', fitted on walk-diagonal); without a heading the side-view flag's 1 or 0.
+  double side_share = 0.0;
 };
 
 struct Limbs {
@@ -65,9 +70,10 @@ std::optional<cv::Point2d> find_knee(const cv::Mat& mask, const cv::Point2d& hip
                                      double bottom_y, const cv::Point2d& up, double height_px,
                                      const LimbOptions& options);
 
-// The two shoulder joints at the neck, ordered by image position along "across" (index 0 first).
+// The two shoulder joints at the neck, ordered by image position along "across" (index 0 first); side_share as
+// in LimbInputs.
 std::optional<std::array<cv::Point2d, 2>> find_shoulders(const cv::Mat& mask, const cv::Point2d& neck,
-                                                         const cv::Point2d& up, double height_px,
+                                                         const cv::Point2d& up, double height_px, double side_share,
                                                          const LimbOptions& options);
 
 // The two hands, ordered by image position along "across" (index 0 on the -across side of the axis).

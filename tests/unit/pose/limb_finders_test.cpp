@@ -126,7 +126,7 @@ TEST(LimbFinders, AnArmHeldOutDoesNotMoveItsShoulder) {
   FrontFigure f;
   f.right_arm_out = true;
   const cv::Mat mask = draw(f);
-  const auto shoulders = find_shoulders(mask, f.neck, {0, -1}, kHeight, LimbOptions{});
+  const auto shoulders = find_shoulders(mask, f.neck, {0, -1}, kHeight, 0.0, LimbOptions{});
   ASSERT_TRUE(shoulders.has_value());
   EXPECT_NEAR((*shoulders)[0].x, f.neck.x - f.shoulder_half, 1.5);  // takes the other side's width
   EXPECT_NEAR((*shoulders)[1].x, f.neck.x + f.shoulder_half, 1.5);
@@ -159,6 +159,21 @@ TEST(LimbFinders, AHeadOffTheTrunksLineIsNotARaisedHand) {
   EXPECT_LT(cv::norm(limbs->hands[1] - f.hand_right), 3.0);
 }
 
+TEST(LimbFinders, SeenFromTheSideTheShouldersMoveInByTheEdgesFattening) {
+  // The same silhouette read as a side view: its edges at the neck are the chest and the back, fattened by the
+  // SAD window, so each shoulder moves in by edge_fattening_px; half a side view, by half of it.
+  const FrontFigure f;
+  const cv::Mat mask = draw(f);
+  const auto front = find_shoulders(mask, f.neck, {0, -1}, kHeight, 0.0, LimbOptions{});
+  const auto side = find_shoulders(mask, f.neck, {0, -1}, kHeight, 1.0, LimbOptions{});
+  const auto half = find_shoulders(mask, f.neck, {0, -1}, kHeight, 0.5, LimbOptions{});
+  ASSERT_TRUE(front && side && half);
+  const double fattening_px = LimbOptions{}.edge_fattening_px;
+  EXPECT_NEAR((*side)[0].x - (*front)[0].x, fattening_px, 1e-9);
+  EXPECT_NEAR((*front)[1].x - (*side)[1].x, fattening_px, 1e-9);
+  EXPECT_NEAR((*half)[0].x - (*front)[0].x, 0.5 * fattening_px, 1e-9);
+}
+
 TEST(LimbFinders, KneesOfTouchingLegsLieInsideTheirOwnEdges) {
   cv::Mat mask = cv::Mat::zeros(kSize, CV_8UC1);
   cv::rectangle(mask, cv::Rect(140, 100, 41, 80), cv::Scalar(255), cv::FILLED);  // one 41 px run (> 0.11 H)
@@ -177,7 +192,7 @@ TEST(LimbFinders, NothingWithoutASilhouette) {
   const FrontFigure f;
   EXPECT_FALSE(find_limbs(empty, inputs_of(f), LimbOptions{}).has_value());
   EXPECT_FALSE(find_knee(empty, f.hip_left, f.foot_left, 178, {0, -1}, kHeight, LimbOptions{}).has_value());
-  EXPECT_FALSE(find_shoulders(empty, f.neck, {0, -1}, kHeight, LimbOptions{}).has_value());
+  EXPECT_FALSE(find_shoulders(empty, f.neck, {0, -1}, kHeight, 0.0, LimbOptions{}).has_value());
   EXPECT_FALSE(find_hands(empty, f.neck, f.waist, f.head, {0, -1}, kHeight, LimbOptions{}).has_value());
 }
 
