@@ -9,14 +9,22 @@ double cyclic_area_px(const cv::Mat& mask, const cv::Rect& lower_rect) {
   return roi.empty() ? 0.0 : static_cast<double>(cv::countNonZero(mask(roi)));
 }
 
+double AccelerationOverLag::update(double speed_mps, double time_s) {
+  speeds_.emplace_back(time_s, speed_mps);
+  if (speeds_.size() > lag_frames_ + 1) speeds_.pop_front();
+  if (speeds_.size() < lag_frames_ + 1) return core::kNaN;
+  return (speed_mps - speeds_.front().second) / (time_s - speeds_.front().first);  // eq. 3.15
+}
+
 SpeedEstimator::SpeedEstimator(int window_frames, double max_gap_s, double max_step_speed_mps)
     : window_frames_(static_cast<std::size_t>(window_frames)),
       max_gap_s_(max_gap_s),
-      max_step_speed_mps_(max_step_speed_mps) {}
+      max_step_speed_mps_(max_step_speed_mps),
+      acceleration_(window_frames) {}
 
 void SpeedEstimator::reset() {
   positions_.clear();
-  speeds_.clear();
+  acceleration_.reset();
 }
 
 Kinematics SpeedEstimator::update(const cv::Point3d& com_m, double time_s) {
@@ -32,12 +40,7 @@ Kinematics SpeedEstimator::update(const cv::Point3d& com_m, double time_s) {
   if (positions_.size() < window_frames_ + 1) return k;
   const auto& [then_s, then_m] = positions_.front();
   k.speed_mps = cv::norm(com_m - then_m) / (time_s - then_s);  // eq. 3.11-3.14
-
-  speeds_.emplace_back(time_s, k.speed_mps);
-  if (speeds_.size() > window_frames_ + 1) speeds_.pop_front();
-  if (speeds_.size() == window_frames_ + 1) {
-    k.accel_mps2 = (k.speed_mps - speeds_.front().second) / (time_s - speeds_.front().first);  // eq. 3.15
-  }
+  k.accel_mps2 = acceleration_.update(k.speed_mps, time_s);
   return k;
 }
 

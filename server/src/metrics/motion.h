@@ -27,6 +27,19 @@ struct Kinematics {
   double accel_mps2 = core::kNaN;
 };
 
+// Eq. 3.15 over a series of speeds: the change over the last lag_frames frames, per second; NaN until the
+// series holds lag_frames + 1 speeds.
+class AccelerationOverLag {
+ public:
+  explicit AccelerationOverLag(int lag_frames) : lag_frames_(static_cast<std::size_t>(lag_frames)) {}
+  double update(double speed_mps, double time_s);
+  void reset() { speeds_.clear(); }
+
+ private:
+  std::size_t lag_frames_;
+  std::deque<std::pair<double, double>> speeds_;  // (time_s, speed_mps), the last lag + 1
+};
+
 class SpeedEstimator {
  public:
   SpeedEstimator(int window_frames, double max_gap_s,
@@ -39,7 +52,7 @@ class SpeedEstimator {
   double max_gap_s_;
   double max_step_speed_mps_;
   std::deque<std::pair<double, cv::Point3d>> positions_;  // (time_s, com_m), the last window + 1 frames
-  std::deque<std::pair<double, double>> speeds_;          // (time_s, speed_mps), the last window + 1 speeds
+  AccelerationOverLag acceleration_;
 };
 
 }  // namespace smc::metrics

@@ -49,11 +49,11 @@ PathSpeedEstimator::PathSpeedEstimator(double window_s, double max_gap_s, double
     : window_s_(window_s),
       max_gap_s_(max_gap_s),
       max_step_speed_mps_(max_step_speed_mps),
-      accel_lag_frames_(static_cast<std::size_t>(accel_lag_frames)) {}
+      acceleration_(accel_lag_frames) {}
 
 void PathSpeedEstimator::reset() {
   positions_.clear();
-  speeds_.clear();
+  acceleration_.reset();
 }
 
 bool PathSpeedEstimator::restarts_at(const cv::Point3d& com_m, double time_s) const {
@@ -87,12 +87,7 @@ Kinematics PathSpeedEstimator::update(const cv::Point3d& com_m, double time_s) {
 
   Kinematics k;
   k.speed_mps = path_speed_mps();
-  if (!std::isfinite(k.speed_mps)) return k;
-  speeds_.emplace_back(time_s, k.speed_mps);
-  if (speeds_.size() > accel_lag_frames_ + 1) speeds_.pop_front();
-  if (speeds_.size() == accel_lag_frames_ + 1) {
-    k.accel_mps2 = (k.speed_mps - speeds_.front().second) / (time_s - speeds_.front().first);  // eq. 3.15
-  }
+  if (std::isfinite(k.speed_mps)) k.accel_mps2 = acceleration_.update(k.speed_mps, time_s);
   return k;
 }
 

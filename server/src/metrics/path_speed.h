@@ -13,7 +13,6 @@
 
 #include <opencv2/core.hpp>
 
-#include <cstddef>
 #include <deque>
 #include <utility>
 
@@ -34,9 +33,8 @@ class PathSpeedEstimator {
   double window_s_;
   double max_gap_s_;
   double max_step_speed_mps_;
-  std::size_t accel_lag_frames_;
   std::deque<std::pair<double, cv::Point3d>> positions_;  // (time_s, com_m) within the last window_s
-  std::deque<std::pair<double, double>> speeds_;          // (time_s, speed_mps), the last accel lag + 1
+  AccelerationOverLag acceleration_;
 };
 
 }  // namespace smc::metrics

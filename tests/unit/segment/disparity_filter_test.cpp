@@ -45,10 +45,8 @@ TEST(DisparityFilter, ClosesSmallHolesAndOpensAwaySpeckle) {
   EXPECT_EQ(region.at<unsigned char>(20, 60), 0);
 }
 
-TEST(DisparityFilter, RemovesANoisyFloorButKeepsWhatStandsOnIt) {
-  // A floor whose SAD disparities scatter by 0.3 px: 4 cm would leave speckles of it at the person's depth;
-  // the margin follows the measured noise.
-  const stereo::RectifiedGeometry g = test::make_geometry();
+// A background at 3 px and a floor 1.2 m below the camera whose SAD disparities scatter by 0.3 px.
+cv::Mat noisy_floor(const stereo::RectifiedGeometry& g) {
   constexpr double kCameraHeightM = 1.2;
   cv::Mat d = test::constant_disparity(g.image_size, 3.0);
   cv::RNG rng(9);
@@ -57,6 +55,14 @@ TEST(DisparityFilter, RemovesANoisyFloorButKeepsWhatStandsOnIt) {
     if (floor_px < 3.0) continue;
     for (int u = 0; u < d.cols; ++u) d.at<short>(v, u) = test::to_fixed(floor_px + rng.gaussian(0.3));
   }
+  return d;
+}
+
+TEST(DisparityFilter, RemovesANoisyFloorButKeepsWhatStandsOnIt) {
+  // A floor whose SAD disparities scatter by 0.3 px: 4 cm would leave speckles of it at the person's depth;
+  // the margin follows the measured noise.
+  const stereo::RectifiedGeometry g = test::make_geometry();
+  cv::Mat d = noisy_floor(g);
   const cv::Rect person(140, 80, 40, 120);  // stands on the floor: its bottom row is at the floor's 8 px
   d(person).setTo(test::to_fixed(8.0));
   FloorPlane floor;
@@ -76,14 +82,7 @@ TEST(DisparityFilter, RemovesANoisyFloorButKeepsWhatStandsOnIt) {
 // floor seen between the legs, far behind their disparity.
 TEST(RestoreFloorContact, GivesTheLegsBackTheirLowestRowsButNotTheFloorBetweenThem) {
   const stereo::RectifiedGeometry g = test::make_geometry();
-  constexpr double kCameraHeightM = 1.2;
-  cv::Mat d = test::constant_disparity(g.image_size, 3.0);
-  cv::RNG rng(9);
-  for (int v = 0; v < d.rows; ++v) {
-    const double floor_px = g.baseline_m * (v - g.cy) / kCameraHeightM;
-    if (floor_px < 3.0) continue;
-    for (int u = 0; u < d.cols; ++u) d.at<short>(v, u) = test::to_fixed(floor_px + rng.gaussian(0.3));
-  }
+  cv::Mat d = noisy_floor(g);
   const cv::Rect torso(140, 80, 40, 70), left_leg(140, 150, 15, 50), right_leg(165, 150, 15, 50);  // to row 199
   const cv::Rect between(155, 150, 10, 50);
   cv::Mat person = cv::Mat::zeros(d.size(), CV_8UC1);
