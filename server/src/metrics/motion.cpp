@@ -9,6 +9,12 @@ double cyclic_area_px(const cv::Mat& mask, const cv::Rect& lower_rect) {
   return roi.empty() ? 0.0 : static_cast<double>(cv::countNonZero(mask(roi)));
 }
 
+bool track_restarts(double last_s, const cv::Point3d& last_m, double time_s, const cv::Point3d& com_m, double max_gap_s,
+                    double max_step_speed_mps) {
+  const double since_s = time_s - last_s;
+  return since_s <= 0 || since_s > max_gap_s || cv::norm(com_m - last_m) > max_step_speed_mps * since_s;
+}
+
 double AccelerationOverLag::update(double speed_mps, double time_s) {
   speeds_.emplace_back(time_s, speed_mps);
   if (speeds_.size() > lag_frames_ + 1) speeds_.pop_front();
@@ -28,10 +34,9 @@ void SpeedEstimator::reset() {
 }
 
 Kinematics SpeedEstimator::update(const cv::Point3d& com_m, double time_s) {
-  if (!positions_.empty()) {
-    const auto& [last_s, last_m] = positions_.back();
-    const double since_s = time_s - last_s;
-    if (since_s <= 0 || since_s > max_gap_s_ || cv::norm(com_m - last_m) > max_step_speed_mps_ * since_s) reset();
+  if (!positions_.empty() && track_restarts(positions_.back().first, positions_.back().second, time_s, com_m,
+                                            max_gap_s_, max_step_speed_mps_)) {
+    reset();
   }
   positions_.emplace_back(time_s, com_m);
   if (positions_.size() > window_frames_ + 1) positions_.pop_front();

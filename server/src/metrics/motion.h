@@ -27,6 +27,11 @@ struct Kinematics {
   double accel_mps2 = core::kNaN;
 };
 
+// True when a centre-of-mass track whose newest sample is (last_s, last_m) must start again at (time_s, com_m):
+// time went back, the gap exceeds max_gap_s, or the step is faster than max_step_speed_mps (a restarted track).
+bool track_restarts(double last_s, const cv::Point3d& last_m, double time_s, const cv::Point3d& com_m, double max_gap_s,
+                    double max_step_speed_mps);
+
 // Eq. 3.15 over a series of speeds: the change over the last lag_frames frames, per second; NaN until the
 // series holds lag_frames + 1 speeds.
 class AccelerationOverLag {

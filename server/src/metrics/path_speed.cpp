@@ -12,9 +12,9 @@ constexpr double kMinSpanFraction = 0.75;
 constexpr std::size_t kMinSamples = 6;
 constexpr int kPathSegments = 16;  // Simpson's rule over the fitted path; the speed along it varies slowly
 
-// Coefficients (a, b, c) of p(t) = a t^2 + b t + c per coordinate, by least squares; t relative to t_ref.
+// p(t) = a t^2 + b t + c per coordinate, by least squares, t relative to t_ref; the speed needs only a and b.
 struct QuadraticPath {
-  cv::Vec3d a, b, c;
+  cv::Vec3d a, b;
   cv::Vec3d velocity(double t) const { return 2.0 * t * a + b; }
 };
 
@@ -37,7 +37,6 @@ std::optional<QuadraticPath> fit_path(const std::deque<std::pair<double, cv::Poi
     if (!cv::solve(normal, column, coefficients, cv::DECOMP_CHOLESKY)) return std::nullopt;
     path.a[axis] = coefficients[0];
     path.b[axis] = coefficients[1];
-    path.c[axis] = coefficients[2];
   }
   return path;
 }
@@ -54,13 +53,6 @@ PathSpeedEstimator::PathSpeedEstimator(double window_s, double max_gap_s, double
 void PathSpeedEstimator::reset() {
   positions_.clear();
   acceleration_.reset();
-}
-
-bool PathSpeedEstimator::restarts_at(const cv::Point3d& com_m, double time_s) const {
-  if (positions_.empty()) return false;
-  const auto& [last_s, last_m] = positions_.back();
-  const double since_s = time_s - last_s;
-  return since_s <= 0 || since_s > max_gap_s_ || cv::norm(com_m - last_m) > max_step_speed_mps_ * since_s;
 }
 
 double PathSpeedEstimator::path_speed_mps() const {
@@ -80,7 +72,10 @@ double PathSpeedEstimator::path_speed_mps() const {
 }
 
 Kinematics PathSpeedEstimator::update(const cv::Point3d& com_m, double time_s) {
-  if (restarts_at(com_m, time_s)) reset();
+  if (!positions_.empty() && track_restarts(positions_.back().first, positions_.back().second, time_s, com_m,
+                                            max_gap_s_, max_step_speed_mps_)) {
+    reset();
+  }
   positions_.emplace_back(time_s, com_m);
   // A tiny tolerance keeps the sample exactly window_s old (frame i - N at N / fps = window_s).
   while (time_s - positions_.front().first > window_s_ + 1e-9) positions_.pop_front();

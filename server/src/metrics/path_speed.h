@@ -27,7 +27,6 @@ class PathSpeedEstimator {
   void reset();
 
  private:
-  bool restarts_at(const cv::Point3d& com_m, double time_s) const;
   double path_speed_mps() const;
 
   double window_s_;

@@ -9,8 +9,8 @@
 // predicted for up to max_coast_frames (kPredicted), its pixel the projection of the prediction. The measurement is
 // kept in measured_m / measured_pixel. Confidence is scaled down with the innovation and with the frames coasted; the
 // innovation itself (over the gate) is kept in the joint for the frame's quality (pose/frame_quality.h). Measurement
-// noise is anisotropic: stereo depth (z) is far noisier than the image-plane coordinates. Thread-safety: not
-// thread-safe (keeps the tracks).
+// noise is anisotropic: stereo depth (z) is far noisier than the image-plane coordinates.
+// Thread-safety: not thread-safe (keeps the tracks).
 #pragma once
 
 #include <opencv2/video/tracking.hpp>

@@ -42,11 +42,10 @@ double distance_to_edge(const cv::Mat& mask, const cv::Point2d& from, const cv::
   return edge ? (*edge - from).dot(direction) : 0.0;
 }
 
-// The best-scoring silhouette pixel of one side of a hand search (count: the raised arm's area).
+// The best-scoring silhouette pixel of one side of a hand search.
 struct HandSearch {
   std::optional<cv::Point2d> tip;
   double score = 0.0;
-  int count = 0;
   void offer(const cv::Point2d& p, double candidate_score) {
     if (candidate_score > score) {
       score = candidate_score;
@@ -122,9 +121,12 @@ std::optional<std::array<cv::Point2d, 2>> find_shoulders(const cv::Mat& mask, co
                                     neck + across * std::max(0.0, half[1] - inset_px)};
 }
 
-std::array<HandSearch, 2> raised_hands(const cv::Mat& mask, const cv::Point2d& neck, const cv::Point2d& head,
-                                       const cv::Point2d& up, double height_px) {
-  std::array<HandSearch, 2> raised;  // on the -across and +across sides
+// The end of a raised arm on the -across and +across sides, where there is one.
+std::array<std::optional<cv::Point2d>, 2> raised_hands(const cv::Mat& mask, const cv::Point2d& neck,
+                                                       const cv::Point2d& head, const cv::Point2d& up,
+                                                       double height_px) {
+  std::array<std::optional<cv::Point2d>, 2> raised;
+  std::array<int, 2> raised_area{};
   // Above the shoulders the silhouette is the head and, apart from it, any raised arm: the pieces of that part
   // of the mask, the head's being the one under the head point.
   const cv::Rect image(0, 0, mask.cols, mask.rows);
@@ -156,10 +158,10 @@ std::array<HandSearch, 2> raised_hands(const cv::Mat& mask, const cv::Point2d& n
     }
     const cv::Point2d tip(above.x + 0.5 * (first + last), above.y + y);
     const cv::Point2d centre(above.x + centroids.at<double>(label, 0), above.y + centroids.at<double>(label, 1));
-    HandSearch& side = raised[(centre - head).dot(across) < 0.0 ? 0 : 1];
-    if (area > side.count) {  // the larger piece on a side is the arm
-      side.count = area;
-      side.tip = tip;
+    const std::size_t side = (centre - head).dot(across) < 0.0 ? 0 : 1;
+    if (area > raised_area[side]) {  // the larger piece on a side is the arm
+      raised_area[side] = area;
+      raised[side] = tip;
     }
   }
   return raised;
@@ -192,13 +194,13 @@ std::optional<std::array<cv::Point2d, 2>> find_hands(const cv::Mat& mask, const 
       band[beside < 0.0 ? 0 : 1].offer(p, std::abs(beside));
     }
   }
-  const std::array<HandSearch, 2> raised = raised_hands(mask, neck, head, up, height_px);
+  const std::array<std::optional<cv::Point2d>, 2> raised = raised_hands(mask, neck, head, up, height_px);
   const double min_reach_px = options.min_hand_reach_ratio * height_px;
   const double inset_px = options.hand_inset_ratio * height_px;
   std::array<cv::Point2d, 2> hands;
   for (std::size_t side = 0; side < 2; ++side) {
-    if (raised[side].tip) {
-      hands[side] = *raised[side].tip - up * inset_px;  // the hand's centre lies down the raised arm
+    if (raised[side]) {
+      hands[side] = *raised[side] - up * inset_px;  // the hand's centre lies down the raised arm
     } else if (band[side].tip && band[side].score >= min_reach_px) {
       hands[side] = *band[side].tip + (side == 0 ? across : -across) * inset_px;
     } else {

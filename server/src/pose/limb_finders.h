@@ -10,9 +10,9 @@
 //   by the edge's fattening too; an edge farther than a front view allows is an arm held out and takes the
 //   other side's width;
 // - hands: in the band of heights where hanging or swinging hands are, the silhouette's outermost pixel on each
-//   side of the body's axis, moved inward by half a hand's width; a hand raised above the shoulders (clear of
-//   the head) is the highest pixel of its arm, one held out level with them the outermost, each moved onto
-//   the hand's centre.
+//   side of the body's axis, moved inward by half a hand's width; a hand raised above the shoulders is the
+//   highest pixel of its own piece of the silhouette there (apart from the head's), moved down onto the hand's
+//   centre.
 // Left and right follow the level-5 labels: knees those of their feet, shoulders those of the hips; hands those
 // of the hips seen from the front or back and, seen from the side, opposite to the feet (the arm swings forward
 // with the other side's leg). Thread-safety: stateless functions.

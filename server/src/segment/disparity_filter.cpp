@@ -63,12 +63,11 @@ std::optional<int> column_disparity16(const cv::Mat& disparity16, const cv::Mat&
 
 cv::Rect restore_floor_contact(const cv::Mat& disparity16, const cv::Mat& person_mask, const cv::Rect& person_box,
                                const DisparityBand& band, const FloorPlane& floor, double floor_margin_m,
-                               int max_gap_px, cv::Mat& feet_mask) {
+                               int max_gap_px, cv::Mat& feet_mask, std::vector<int>& bottoms) {
   const cv::Rect box = person_box & cv::Rect(0, 0, person_mask.cols, person_mask.rows);
   if (box.empty() || band.empty() || !floor.valid()) return {};
   const FloorMarginRule margin(floor, floor_margin_m);
   const double tolerance16 = stereo::kDisparityScale * kFloorNoiseSigmas * floor.noise_px();
-  std::vector<int> bottoms;
   column_bottoms(person_mask, box, bottoms);
   int x0 = person_mask.cols, y0 = person_mask.rows, x1 = -1, y1 = -1;
   for (int i = 0; i < box.width; ++i) {
@@ -194,9 +193,7 @@ void DisparityFilter::remove_floor(const cv::Mat& disparity16, const cv::Rect& w
   // height = H (d - d_floor) / d < margin  <=>  d < d_floor * H / (H - margin), H the camera height; and
   // d < d_floor + k sigma for the floor's noise. Both thresholds are linear in u along a row and compared with
   // the fixed-point disparity (vectorisable, no division).
-  const double camera_height_m = floor.camera_height_m();
-  const double margin_m = std::min(floor_margin_m, 0.5 * camera_height_m);
-  const double scale = stereo::kDisparityScale * camera_height_m / (camera_height_m - margin_m);
+  const double scale = FloorMarginRule(floor, floor_margin_m).scale16;
   const auto noise16 = static_cast<float>(stereo::kDisparityScale * kFloorNoiseSigmas * floor.noise_px());
   const double slope = floor.disparity_at(1, 0) - floor.disparity_at(0, 0);
   const auto step_margin = static_cast<float>(scale * slope);

@@ -49,10 +49,11 @@ DisparityBand cut_before_background(const DisparityBand& band, double person_px,
 // floor_margin_m rule alone keeps and whose disparity is the column's own within kFloorNoiseSigmas of the
 // floor's noise (the same surface: the floor seen under the crotch or a hand is much farther), across runs of
 // up to max_gap_px pixels without a disparity. Writes 255 into feet_mask, which holds the person already (image
-// size); returns the box of what it wrote (empty: nothing).
+// size); returns the box of what it wrote (empty: nothing). bottoms: the caller's scratch, reused from frame to
+// frame.
 cv::Rect restore_floor_contact(const cv::Mat& disparity16, const cv::Mat& person_mask, const cv::Rect& person_box,
                                const DisparityBand& band, const FloorPlane& floor, double floor_margin_m,
-                               int max_gap_px, cv::Mat& feet_mask);
+                               int max_gap_px, cv::Mat& feet_mask, std::vector<int>& bottoms);
 
 class DisparityFilter {
  public:

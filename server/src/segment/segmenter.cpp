@@ -164,7 +164,7 @@ void Segmenter::restore_feet(const cv::Mat& disparity16, const DisparityBand& ba
     // The closing bridges holes of the SAD disparity this wide; the restored rows may have the same.
     const int max_gap_px = options_.close_kernel_px / 2;
     const cv::Rect restored = restore_floor_contact(disparity16, person_mask_, person.bbox, band, *floor,
-                                                    options_.floor_margin_m, max_gap_px, feet_mask_);
+                                                    options_.floor_margin_m, max_gap_px, feet_mask_, column_bottoms_);
     if (!restored.empty()) person.feet_bbox |= restored;
   }
   feet_written_ = person.feet_bbox;

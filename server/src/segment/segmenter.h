@@ -137,6 +137,7 @@ class Segmenter {
   cv::Rect person_written_;  // where the last select() may have written into person_mask_
   cv::Mat feet_mask_;        // the silhouette with its feet restored, reused: zero outside feet_written_
   cv::Rect feet_written_;
+  std::vector<int> column_bottoms_;  // restore_floor_contact's scratch
   std::vector<int> histogram_;
   SegmentationResult result_;
 };

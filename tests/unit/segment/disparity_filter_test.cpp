@@ -100,7 +100,8 @@ TEST(RestoreFloorContact, GivesTheLegsBackTheirLowestRowsButNotTheFloorBetweenTh
   ASSERT_LT(box.y + box.height - 1, 195) << "the noise rule took the lowest rows";
 
   cv::Mat feet = mask.clone();
-  const cv::Rect restored = restore_floor_contact(d, mask, box, band, floor, 0.04, 2, feet);
+  std::vector<int> bottoms;
+  const cv::Rect restored = restore_floor_contact(d, mask, box, band, floor, 0.04, 2, feet, bottoms);
   ASSERT_FALSE(restored.empty());
   // 1.2 (8 - d_floor) / 8 >= 0.04 down to row 197: the rows the 4 cm rule keeps.
   constexpr int kLowestKeptRow = 197;
