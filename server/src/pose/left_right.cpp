@@ -22,6 +22,9 @@ constexpr double kLateralScaleM = 0.1;     // separation along the left axis tha
 constexpr std::size_t kHeadingFrames = 15;
 constexpr double kMinHeadingTravelM = 0.2;  // standing sways and depth noise move it less
 constexpr double kMaxEvidence = 1.2;        // capped, so that a wrong identity is outvoted within a few frames
+// Assumed votes (standing, facing the camera) hold the evidence this low: the first measured vote, when the
+// person starts walking, overrides them (about one weak vote; measured on walk-right-left's first frames).
+constexpr double kMaxAssumedEvidence = 0.1;
 constexpr double kVelocitySmoothing = 0.5;  // weight of the newest frame in each foot's image velocity
 constexpr double kMaxFootStepRatio = 0.25;  // a swinging foot moves less per frame (body heights; ~4 m/s at 30 fps)
 // The heading's chord over kHeadingFrames points where the person walked 7 frames ago; in a turn the stride then
@@ -83,7 +86,10 @@ SideVote side_vote(core::Direction direction, double disparity_difference_px, do
   vote.left = left_candidate(direction, kUnknownSide);
   const double scale_px = std::max(1.0, kSeparationScaleRatio * height_px);
   vote.strength = std::tanh(separation_px / scale_px);
-  if (direction == core::Direction::kStationary) vote.strength *= kStationaryWeight;
+  if (direction == core::Direction::kStationary) {
+    vote.strength *= kStationaryWeight;
+    vote.assumed = true;
+  }
   return vote;
 }
 
@@ -160,6 +166,7 @@ int SideKeeper::assign(const std::array<cv::Point2d, 2>& candidates, const SideV
     }
     evidence_ = std::min(evidence_, kMaxEvidence);
   }
+  if (vote.assumed) evidence_ = std::min(evidence_, kMaxAssumedEvidence);
   const auto l = static_cast<std::size_t>(left);
   Labelled next{candidates[l], candidates[1 - l], {}, {}};
   if (last_) {

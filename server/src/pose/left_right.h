@@ -53,6 +53,9 @@ struct SideVote {
 
   int left = 1;
   double strength = 0.0;
+  // The facing-the-camera assumption of a standing person, not a measurement: the keeper holds its evidence
+  // low, so that the first measured vote (a heading once the person walks) decides at once.
+  bool assumed = false;
   // A heading vote's geometry (zero for the other votes): the heading it was taken along, and candidate 0
   // minus candidate 1 on the floor ((x, z) of the camera frame, the depth part stretched).
   cv::Point2d heading_xz, difference_xz;

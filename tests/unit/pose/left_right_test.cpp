@@ -127,6 +127,21 @@ TEST(SideKeeper, FacingTheCameraFollowsTheImageOrderSoon) {
   EXPECT_EQ(keeper.assign(candidates, SideVote{0, 0.9}, false, 120.0), 0);
 }
 
+TEST(SideKeeper, TheFirstMeasuredVoteOverridesTheStandingAssumption) {
+  const std::array<cv::Point2d, 2> candidates = {cv::Point2d(100, 200), cv::Point2d(130, 200)};
+  // Standing still, facing the camera is assumed (left at larger x), frame after frame.
+  SideKeeper keeper;
+  const SideVote standing = side_vote(Direction::kStationary, core::kNaN, 30.0, 120.0);
+  ASSERT_TRUE(standing.assumed);
+  for (int frame = 0; frame < 10; ++frame) EXPECT_EQ(keeper.assign(candidates, standing, false, 120.0), 1);
+  // Then the person walks, with the back to the camera after all: one weak measured vote decides.
+  EXPECT_EQ(keeper.assign(candidates, SideVote{0, 0.3}, true, 120.0), 0);
+  // A measured identity is not given up for one contrary vote of that strength.
+  SideKeeper measured;
+  for (int frame = 0; frame < 10; ++frame) measured.assign(candidates, SideVote{1, 0.3}, false, 120.0);
+  EXPECT_EQ(measured.assign(candidates, SideVote{0, 0.3}, true, 120.0), 1);
+}
+
 TEST(SideKeeper, FollowsEachFootThroughItsOwnMovement) {
   // Feet that trade image order without any vote (no depth, no direction) keep their labels by continuity.
   SideKeeper keeper;
