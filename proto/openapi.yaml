@@ -425,7 +425,7 @@ components:
         duration_s: {type: number, minimum: 0}
         frames: {type: integer, minimum: 0}
         frames_with_person: {type: integer, minimum: 0}
-        distance_m: {type: number, minimum: 0, description: centre-of-mass track sampled every speed window}
+        distance_m: {type: number, minimum: 0, description: "distance walked: the walking speed integrated over time, nothing while standing (below 0.15 m/s); raw centre-of-mass chords every speed window where the walking speed is unknown"}
         mean_speed_mps: {type: number, minimum: 0, description: "mean of the report's speed over 5 frames (eq. 3.11-3.14), which swings with every step; 0 when no frame has one"}
         max_speed_mps: {type: number, minimum: 0, description: "maximum of the report's speed over 5 frames, step swings included; 0 when no frame has one"}
         mean_walking_speed_mps:

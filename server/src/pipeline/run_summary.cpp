@@ -16,7 +16,7 @@ void RunSummary::add(const core::FrameResult& frame) {
   depth_.body_part += frame.depth_stats.body_part;
   if (frame.people.empty()) {
     ++level_counts_[0];
-    last_track_point_.reset();
+    distance_.gap();
     return;
   }
   ++frames_with_person_;
@@ -37,12 +37,8 @@ void RunSummary::add(const core::FrameResult& frame) {
     accel_sum_ += std::abs(m.accel_mps2);
     ++accel_count_;
   }
-  if (!m.has_com) return;
-  if (!last_track_point_) {
-    last_track_point_ = {frame.index, m.com_m};
-  } else if (frame.index - last_track_point_->first >= distance_step_frames_) {
-    distance_m_ += cv::norm(m.com_m - last_track_point_->second);
-    last_track_point_ = {frame.index, m.com_m};
+  if (m.has_com) {
+    distance_.add({frame.index, frame.time_s, m.com_m.x, m.com_m.y, m.com_m.z, m.speed_filtered_mps});
   }
 }
 
@@ -59,7 +55,7 @@ nlohmann::json RunSummary::to_json() const {
           {"frames_with_person", frames_with_person_},
           {"duration_s", duration_s()},
           {"levels", levels},
-          {"distance_m", distance_m_},
+          {"distance_m", distance_.metres()},
           {"mean_speed_mps", mean_speed_mps()},
           {"max_speed_mps", max_speed_mps_},
           {"mean_walking_speed_mps", mean_walking_speed_mps()},

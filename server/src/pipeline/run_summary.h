@@ -1,7 +1,7 @@
 // Statistics over a run of frames (a processed recording, later a recorded session): frames, time per model
-// level, distance travelled by the centre of mass, mean and max speed (the report's 5-frame value), mean and max
-// walking speed (the filtered speed along the tracked path), mean acceleration magnitude, and how often the
-// depth look-up needed its ROI fallback (report 4.3). Thread-safety: not thread-safe.
+// level, distance walked by the centre of mass (core/walked_distance.h), mean and max speed (the report's 5-frame
+// value), mean and max walking speed (the filtered speed along the tracked path), mean acceleration magnitude, and how
+// often the depth look-up needed its ROI fallback (report 4.3). Thread-safety: not thread-safe.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -10,21 +10,21 @@
 #include <optional>
 
 #include "core/result.h"
+#include "core/walked_distance.h"
 
 namespace smc::pipeline {
 
 class RunSummary {
  public:
-  explicit RunSummary(int distance_step_frames = 5) : distance_step_frames_(distance_step_frames) {}
+  explicit RunSummary(int distance_step_frames = 5) : distance_(distance_step_frames) {}
 
   void add(const core::FrameResult& frame);
 
   std::int64_t frames() const { return frames_; }
   std::int64_t frames_with_person() const { return frames_with_person_; }
   double duration_s() const { return frames_ > 0 ? last_time_s_ - first_time_s_ : 0.0; }
-  // Distance along the centre-of-mass track sampled every distance_step_frames (the speed window), so
-  // frame-to-frame jitter does not add length.
-  double distance_m() const { return distance_m_; }
+  // Distance walked (core/walked_distance.h; distance_step_frames: its raw chords' step, the speed window).
+  double distance_m() const { return distance_.metres(); }
   double mean_speed_mps() const { return speed_count_ > 0 ? speed_sum_ / speed_count_ : 0.0; }
   double max_speed_mps() const { return max_speed_mps_; }
   double mean_walking_speed_mps() const {
@@ -40,12 +40,10 @@ class RunSummary {
   nlohmann::json to_json() const;
 
  private:
-  int distance_step_frames_;
+  core::WalkedDistance distance_;
   std::int64_t frames_ = 0;
   std::int64_t frames_with_person_ = 0;
   double first_time_s_ = 0.0, last_time_s_ = 0.0;
-  double distance_m_ = 0.0;
-  std::optional<std::pair<std::int64_t, cv::Point3d>> last_track_point_;
   double speed_sum_ = 0.0, max_speed_mps_ = 0.0, accel_sum_ = 0.0;
   std::int64_t speed_count_ = 0, accel_count_ = 0;
   double walking_speed_sum_ = 0.0, max_walking_speed_mps_ = 0.0;

@@ -70,7 +70,7 @@ void SessionSummaryBuilder::add(const SummaryFrame& frame) {
   if (last_level_ >= core::kReportModelLevel) ++full_model_frames_;  // level 5, or 6 which contains it
   peaks_.add(frame.has_person ? frame.cyclic_area_px : std::numeric_limits<double>::quiet_NaN());
   if (!frame.has_person) {
-    last_track_point_.reset();
+    distance_.gap();
     return;
   }
   ++frames_with_person_;
@@ -88,14 +88,9 @@ void SessionSummaryBuilder::add(const SummaryFrame& frame) {
     accel_sum_ += std::abs(frame.accel_mps2);
     ++accel_count_;
   }
-  if (!frame.has_com) return;
-  const TrackPoint point{frame.frame_index, frame.com_x_m, frame.com_y_m, frame.com_z_m};
-  if (!last_track_point_) {
-    last_track_point_ = point;
-  } else if (frame.frame_index - last_track_point_->frame_index >= distance_step_frames_) {
-    distance_m_ +=
-        std::hypot(point.x - last_track_point_->x, point.y - last_track_point_->y, point.z - last_track_point_->z);
-    last_track_point_ = point;
+  if (frame.has_com) {
+    distance_.add(
+        {frame.frame_index, frame.time_s, frame.com_x_m, frame.com_y_m, frame.com_z_m, frame.speed_filtered_mps});
   }
 }
 
@@ -109,7 +104,7 @@ nlohmann::json SessionSummaryBuilder::to_json() const {
   return {{"duration_s", frames_ > 0 ? last_time_s_ - first_time_s_ + last_dt_s_ : 0.0},
           {"frames", frames_},
           {"frames_with_person", frames_with_person_},
-          {"distance_m", distance_m_},
+          {"distance_m", distance_.metres()},
           {"mean_speed_mps", speed_count_ > 0 ? speed_sum_ / static_cast<double>(speed_count_) : 0.0},
           {"max_speed_mps", max_speed_mps_},
           {"mean_walking_speed_mps",

@@ -1,6 +1,6 @@
 // Summary statistics of a recorded session, computed by streaming over its stored frames in order (never
-// holding the session in memory): duration, frames, distance travelled by the centre of mass (sampled every
-// speed window so jitter does not add length), mean and max speed (the report's 5-frame value, which swings
+// holding the session in memory): duration, frames, distance walked by the centre of mass
+// (core/walked_distance.h), mean and max speed (the report's 5-frame value, which swings
 // with every step), mean and max walking speed (the filtered speed along the tracked path, what a coach reads),
 // mean acceleration magnitude, steps and gait cycles counted from the cyclic-motion signal (report eq. 3.10:
 // peaks of the smoothed area below the centre of mass; two steps make one gait cycle), time per model level and
@@ -16,6 +16,7 @@
 #include <optional>
 
 #include "core/keypoints.h"
+#include "core/walked_distance.h"
 
 namespace smc::store {
 
@@ -57,30 +58,24 @@ class PeakCounter {
 
 class SessionSummaryBuilder {
  public:
-  explicit SessionSummaryBuilder(int distance_step_frames = 5) : distance_step_frames_(distance_step_frames) {}
+  explicit SessionSummaryBuilder(int distance_step_frames = 5) : distance_(distance_step_frames) {}
 
   // Frames must come in increasing frame_index order.
   void add(const SummaryFrame& frame);
   nlohmann::json to_json() const;
 
   std::int64_t frames() const { return frames_; }
-  double distance_m() const { return distance_m_; }
+  double distance_m() const { return distance_.metres(); }
   std::int64_t steps() const { return peaks_.peaks(); }
 
  private:
   void add_level_time(double dt_s);
 
-  int distance_step_frames_;
   std::int64_t frames_ = 0, frames_with_person_ = 0, full_model_frames_ = 0;
   double first_time_s_ = 0, last_time_s_ = 0, last_dt_s_ = 0;
   int last_level_ = 0;
   std::array<double, core::kMaxModelLevel + 1> level_time_s_{};
-  double distance_m_ = 0;
-  struct TrackPoint {
-    std::int64_t frame_index;
-    double x, y, z;
-  };
-  std::optional<TrackPoint> last_track_point_;
+  core::WalkedDistance distance_;
   double speed_sum_ = 0, max_speed_mps_ = 0, accel_sum_ = 0;
   std::int64_t speed_count_ = 0, accel_count_ = 0;
   double walking_speed_sum_ = 0, max_walking_speed_mps_ = 0;
