@@ -23,6 +23,18 @@ constexpr double kFrontShoulderHalfRatio = 0.145;   // neck to the silhouette ed
 constexpr double kRaisedHandAboveNeckRatio = 0.06;
 constexpr double kRaisedHandReachRatio = 0.45;
 constexpr double kMinRaisedArmAreaRatio = 0.0012;
+// The hands' left/right (left_hand_leads): the shoulder joints are 0.21 body heights apart and the hip joints
+// 0.1 (synth/body_model.h), so the shoulders' offset is 2.1 times the hips'; the hands' forward separation is
+// a fraction of the feet's (fitted at 0.5 on the synthetic walks: the swing lags the stride and the feet's
+// image positions carry the level-5 labels' noise).
+constexpr double kShoulderSeparationRatio = 0.21;
+constexpr double kShouldersPerHips = 2.1;
+constexpr double kArmSwingPerStride = 0.5;
+// The share of edge_fattening_px by which a hand's edge seen from the front is fattened (fitted on walk-toward
+// and walk-away at 320x240).
+constexpr double kFrontHandFattening = 0.5;
+constexpr double kHiddenHandShare = 0.5;    // a hidden hand moves this share of the way from the edge to the axis
+constexpr double kNeckHeightRatio = 0.818;  // the neck (between the shoulder joints) over the floor, body heights
 
 cv::Point2d across_of(const cv::Point2d& up) { return {-up.y, up.x}; }
 
@@ -42,16 +54,11 @@ double distance_to_edge(const cv::Mat& mask, const cv::Point2d& from, const cv::
   return edge ? (*edge - from).dot(direction) : 0.0;
 }
 
-// The best-scoring silhouette pixel of one side of a hand search.
-struct HandSearch {
-  std::optional<cv::Point2d> tip;
-  double score = 0.0;
-  void offer(const cv::Point2d& p, double candidate_score) {
-    if (candidate_score > score) {
-      score = candidate_score;
-      tip = p;
-    }
-  }
+// A silhouette pixel of the hands' band: how far below the neck and beside the body's axis it lies.
+struct BandPixel {
+  cv::Point2d at;
+  double below = 0.0, beside = 0.0;
+  std::size_t side = 0;  // 0 on the -across side of the axis, 1 on the +across side
 };
 
 }  // namespace
@@ -69,6 +76,9 @@ std::vector<std::string> LimbOptions::validate() const {
   v.in_range("hand_bottom_ratio", hand_bottom_ratio, hand_top_ratio, 0.8);
   v.in_range("hand_inset_ratio", hand_inset_ratio, 0.0, 0.1);
   v.in_range("min_hand_reach_ratio", min_hand_reach_ratio, 0.0, 0.3);
+  v.in_range("hand_edge_tolerance_px", hand_edge_tolerance_px, 0.0, 20.0);
+  v.in_range("hand_side_lift_share", hand_side_lift_share, 0.0, 2.0);
+  v.in_range("hand_over_trunk_ratio", hand_over_trunk_ratio, 0.0, 0.5);
   return v.take();
 }
 
@@ -121,10 +131,11 @@ std::optional<std::array<cv::Point2d, 2>> find_shoulders(const cv::Mat& mask, co
                                     neck + across * std::max(0.0, half[1] - inset_px)};
 }
 
-// The end of a raised arm on the -across and +across sides, where there is one.
+// The hand of a raised arm on the -across and +across sides, where there is one: inset_px from the arm's end
+// toward its piece's centroid (down the forearm, so the point stays on the arm when it leans).
 std::array<std::optional<cv::Point2d>, 2> raised_hands(const cv::Mat& mask, const cv::Point2d& neck,
-                                                       const cv::Point2d& head, const cv::Point2d& up,
-                                                       double height_px) {
+                                                       const cv::Point2d& head, const cv::Point2d& up, double height_px,
+                                                       double inset_px) {
   std::array<std::optional<cv::Point2d>, 2> raised;
   std::array<int, 2> raised_area{};
   // Above the shoulders the silhouette is the head and, apart from it, any raised arm: the pieces of that part
@@ -161,54 +172,134 @@ std::array<std::optional<cv::Point2d>, 2> raised_hands(const cv::Mat& mask, cons
     const std::size_t side = (centre - head).dot(across) < 0.0 ? 0 : 1;
     if (area > raised_area[side]) {  // the larger piece on a side is the arm
       raised_area[side] = area;
-      raised[side] = tip;
+      const double to_centre = cv::norm(centre - tip);
+      const cv::Point2d down_arm = to_centre > 0.0 ? (centre - tip) * (1.0 / to_centre) : -up;
+      raised[side] = tip + down_arm * inset_px;
     }
   }
   return raised;
 }
 
-std::optional<std::array<cv::Point2d, 2>> find_hands(const cv::Mat& mask, const cv::Point2d& neck,
-                                                     const cv::Point2d& waist, const cv::Point2d& head,
-                                                     const cv::Point2d& up, double height_px,
-                                                     const LimbOptions& options) {
-  const cv::Point2d across = across_of(up);
-  const double top_px = options.hand_top_ratio * height_px, bottom_px = options.hand_bottom_ratio * height_px;
-  // The body's axis: the line through neck and waist (the trunk), along which "beside" is measured.
-  cv::Point2d axis = waist - neck;
-  const double axis_length = cv::norm(axis);
-  axis = axis_length > 0.0 ? axis * (1.0 / axis_length) : -up;
-  const cv::Point2d axis_across(-axis.y, axis.x);
-  const double sign = axis_across.dot(across) >= 0.0 ? 1.0 : -1.0;  // measure along +across
-  // The rows the band can cover (the axis leans at most ~25 degrees).
-  const int first_row = std::max(0, static_cast<int>(std::floor(neck.y + 0.85 * top_px)) - 1);
-  const int last_row = std::min(mask.rows - 1, static_cast<int>(std::ceil(neck.y + bottom_px)) + 1);
-  std::array<HandSearch, 2> band;  // outermost pixel on the -across and +across sides
+namespace {
+
+// The hands' band on either side of the body's axis: the outermost distance from the axis and the hand's end.
+struct HandBand {
+  cv::Point2d outward_of_first;  // unit direction away from the axis on the -across side
+  std::array<double, 2> outermost{};
+  std::array<std::optional<BandPixel>, 2> tip;
+};
+
+// The silhouette pixels from from_px to to_px below the neck, with their distance beside the axis (axis_across,
+// pointing along +across).
+std::vector<BandPixel> pixels_between(const cv::Mat& mask, const cv::Point2d& neck, const cv::Point2d& up,
+                                      const cv::Point2d& axis_across, double from_px, double to_px) {
+  // The rows the part can cover (the axis leans at most ~25 degrees).
+  const int first_row = std::max(0, static_cast<int>(std::floor(neck.y + 0.85 * from_px)) - 1);
+  const int last_row = std::min(mask.rows - 1, static_cast<int>(std::ceil(neck.y + to_px)) + 1);
+  std::vector<BandPixel> pixels;
   for (int y = first_row; y <= last_row; ++y) {
     const unsigned char* row = mask.ptr<unsigned char>(y);
     for (int x = 0; x < mask.cols; ++x) {
       if (row[x] == 0) continue;
       const cv::Point2d p(x, y);
       const double below = (p - neck).dot(-up);
-      if (below < top_px || below > bottom_px) continue;
-      const double beside = sign * (p - neck).dot(axis_across);
-      band[beside < 0.0 ? 0 : 1].offer(p, std::abs(beside));
+      if (below < from_px || below > to_px) continue;
+      const double beside = (p - neck).dot(axis_across);
+      pixels.push_back({p, below, std::abs(beside), beside < 0.0 ? std::size_t{0} : std::size_t{1}});
     }
   }
-  const std::array<std::optional<cv::Point2d>, 2> raised = raised_hands(mask, neck, head, up, height_px);
-  const double min_reach_px = options.min_hand_reach_ratio * height_px;
-  const double inset_px = options.hand_inset_ratio * height_px;
+  return pixels;
+}
+
+// The unit direction across the body's axis (the line through neck and waist, the trunk), along +across.
+cv::Point2d axis_across_of(const cv::Point2d& neck, const cv::Point2d& waist, const cv::Point2d& up) {
+  cv::Point2d axis = waist - neck;
+  const double axis_length = cv::norm(axis);
+  axis = axis_length > 0.0 ? axis * (1.0 / axis_length) : -up;
+  const cv::Point2d axis_across(-axis.y, axis.x);
+  return axis_across.dot(across_of(up)) < 0.0 ? -axis_across : axis_across;
+}
+
+HandBand scan_hand_band(const cv::Mat& mask, const cv::Point2d& neck, const cv::Point2d& waist, const cv::Point2d& up,
+                        double height_px, const LimbOptions& options) {
+  const cv::Point2d axis_across = axis_across_of(neck, waist, up);
+  HandBand band;
+  band.outward_of_first = -axis_across;
+  const std::vector<BandPixel> pixels = pixels_between(mask, neck, up, axis_across, options.hand_top_ratio * height_px,
+                                                       options.hand_bottom_ratio * height_px);
+  for (const BandPixel& px : pixels) band.outermost[px.side] = std::max(band.outermost[px.side], px.beside);
+  // The hand's end: across, the outermost pixel; along the body, the lowest pixel within the edge's raggedness
+  // of it (a hanging arm's outer edge runs nearly along the axis, so the outermost pixel alone lies anywhere
+  // from the elbow down; the hand is the arm's lowest part).
+  for (const BandPixel& px : pixels) {
+    const std::optional<BandPixel>& best = band.tip[px.side];
+    const bool outer = px.beside >= band.outermost[px.side] - options.hand_edge_tolerance_px;
+    if (outer && (!best || px.below > best->below)) band.tip[px.side] = px;
+  }
+  return band;
+}
+
+}  // namespace
+
+std::optional<std::array<cv::Point2d, 2>> find_hands(const cv::Mat& mask, const cv::Point2d& neck,
+                                                     const cv::Point2d& waist, const cv::Point2d& head,
+                                                     const cv::Point2d& up, double height_px, double side_share,
+                                                     const LimbOptions& options) {
+  const HandBand band = scan_hand_band(mask, neck, waist, up, height_px, options);
+  // The silhouette's edge lies outside the hand by the edge's fattening, as at the knees, and so does a raised
+  // hand's top (its fingertips). Seen from the front a hanging hand is edge-on, a couple of pixels thick, and the
+  // SAD window over it is mostly background, so it fattens less. Seen from the side the swung hand's lowest
+  // pixel is its fattened lower edge (seen from the front the band ends above the hanging hand's lower edge):
+  // its centre lies above it by part of the fattening.
+  const double hand_half_px = options.hand_inset_ratio * height_px;
+  const double fattening_share = kFrontHandFattening + (1.0 - kFrontHandFattening) * side_share;
+  const double inset_px = hand_half_px + fattening_share * options.edge_fattening_px;
+  const double lift_px = side_share * options.hand_side_lift_share * options.edge_fattening_px;
+  const std::array<std::optional<cv::Point2d>, 2> raised = raised_hands(mask, neck, head, up, height_px, inset_px);
   std::array<cv::Point2d, 2> hands;
   for (std::size_t side = 0; side < 2; ++side) {
+    const cv::Point2d outward = side == 0 ? band.outward_of_first : -band.outward_of_first;
     if (raised[side]) {
-      hands[side] = *raised[side] - up * inset_px;  // the hand's centre lies down the raised arm
-    } else if (band[side].tip && band[side].score >= min_reach_px) {
-      hands[side] = *band[side].tip + (side == 0 ? across : -across) * inset_px;
+      hands[side] = *raised[side];
+    } else if (band.tip[side] && band.outermost[side] >= options.min_hand_reach_ratio * height_px) {
+      // The lowest outer pixel moved out to the outermost distance, then in onto the hand's centre.
+      const BandPixel& tip = *band.tip[side];
+      hands[side] = tip.at + outward * (band.outermost[side] - tip.beside - inset_px) + up * lift_px;
+      // An edge within the trunk's own half width is the trunk's: the hand is over or behind the trunk,
+      // anywhere between the axis and that edge; half way errs least.
+      if (band.outermost[side] < options.hand_over_trunk_ratio * height_px) {
+        hands[side] -= outward * (kHiddenHandShare * (hands[side] - neck).dot(outward));
+      }
     } else {
       return std::nullopt;
     }
   }
   return hands;
 }
+
+namespace {
+
+// The body height the hands' band is measured in: an arm raised above the head stretches the silhouette's extent
+// along its axis, so the height is at most the neck's over the floor (the shoulder joints at 0.818 of it).
+double hands_height_px(const LimbInputs& in, double bottom_y) {
+  const double neck_over_floor_px = bottom_y - in.neck.y;
+  return neck_over_floor_px > 0.0 ? std::min(in.height_px, neck_over_floor_px / kNeckHeightRatio) : in.height_px;
+}
+
+// Whether the left hand lies farther along +across than the right, from where the arm model puts the hands:
+// the left one is out by the shoulders' separation on the person's left, and forward as far as the right foot
+// is ahead of the left (the arm swings with the other side's leg). The person's left on the image is read from
+// the hips' order (scaled to the shoulders' separation) and, with a heading, from the heading itself (its
+// left, (-z, x) on the floor, has image x -z); seen from the side the lateral terms vanish and the feet decide,
+// seen from the front the feet stand side by side and the lateral terms decide, and on a diagonal both count.
+bool left_hand_leads(const LimbInputs& in, const cv::Point2d& across) {
+  const double hips_lateral = kShouldersPerHips * (in.hips[0] - in.hips[1]).dot(across);
+  const double heading_lateral = in.heading ? kShoulderSeparationRatio * in.height_px * -in.heading->y * across.x : 0.0;
+  const double swing = kArmSwingPerStride * (in.feet[1] - in.feet[0]).dot(across);
+  return hips_lateral + heading_lateral + swing > 0.0;
+}
+
+}  // namespace
 
 std::optional<Limbs> find_limbs(const cv::Mat& mask, const LimbInputs& in, const LimbOptions& options) {
   const double trunk_px = cv::norm(in.neck - in.waist);
@@ -227,16 +318,14 @@ std::optional<Limbs> find_limbs(const cv::Mat& mask, const LimbInputs& in, const
   const std::optional<std::array<cv::Point2d, 2>> shoulders =
       find_shoulders(mask, in.neck, up, in.height_px, in.side_share, options);
   const std::optional<std::array<cv::Point2d, 2>> hands =
-      find_hands(mask, in.neck, in.waist, in.head, up, in.height_px, options);
+      find_hands(mask, in.neck, in.waist, in.head, up, hands_height_px(in, bottom_y), in.side_share, options);
   if (!shoulders || !hands) return std::nullopt;
   const cv::Point2d across = across_of(up);
   // Candidates are ordered along +across; index 0 is the person's left when the left hip is on that side.
   const bool left_hip_first = (in.hips[0] - in.hips[1]).dot(across) <= 0.0;
   const std::size_t left_shoulder = left_hip_first ? 0 : 1;
   limbs.shoulders = {(*shoulders)[left_shoulder], (*shoulders)[1 - left_shoulder]};
-  // Seen from the side, the left arm swings forward with the right leg: the left hand is on the right foot's side.
-  const bool left_hand_first = in.side_view ? (in.feet[1] - in.feet[0]).dot(across) <= 0.0 : left_hip_first;
-  const std::size_t left_hand = left_hand_first ? 0 : 1;
+  const std::size_t left_hand = left_hand_leads(in, across) ? 1 : 0;
   limbs.hands = {(*hands)[left_hand], (*hands)[1 - left_hand]};
   return limbs;
 }

@@ -9,13 +9,19 @@
 //   radius (a fraction of the height), and seen from the side (where those edges are the chest and the back)
 //   by the edge's fattening too; an edge farther than a front view allows is an arm held out and takes the
 //   other side's width;
-// - hands: in the band of heights where hanging or swinging hands are, the silhouette's outermost pixel on each
-//   side of the body's axis, moved inward by half a hand's width; a hand raised above the shoulders is the
-//   highest pixel of its own piece of the silhouette there (apart from the head's), moved down onto the hand's
-//   centre.
-// Left and right follow the level-5 labels: knees those of their feet, shoulders those of the hips; hands those
-// of the hips seen from the front or back and, seen from the side, opposite to the feet (the arm swings forward
-// with the other side's leg). Thread-safety: stateless functions.
+// - hands: in the band of heights where hanging or swinging hands are (measured in the body's height, or the
+//   height the neck's over the floor gives when a raised arm stretches the silhouette), the silhouette's
+//   outermost distance on each side of the body's axis, at the lowest pixel of that outer edge (within its
+//   raggedness), moved inward by half a hand and the edge's fattening (half of it seen from the front, where the
+//   edge-on hand fattens less) and, seen from the side, up by part of it; an edge within the trunk's own half
+//   width is the trunk's, the hand being over or behind it: half way to the axis. A hand raised above the
+//   shoulders is the highest pixel of its own piece of the silhouette there (apart from the head's), moved down
+//   the arm onto the hand's centre.
+// Left and right follow the level-5 labels: knees those of their feet, shoulders those of the hips; hands where
+// the arm model puts them: out on the person's side by the shoulders' separation (read from the hips' order and
+// the heading) and forward with the other side's foot (the arm swings with the opposite leg), which decides seen
+// from the side, the lateral terms deciding from the front or back, and both on a diagonal.
+// Thread-safety: stateless functions.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -43,6 +49,15 @@ struct LimbOptions {
   double hand_bottom_ratio = 0.42;        // and ends this far below it
   double hand_inset_ratio = 0.025;        // hand centre inside its outermost pixel, body heights
   double min_hand_reach_ratio = 0.03;     // a hand lies at least this far beside the body's axis, body heights
+  // Band pixels this close to the outermost one's distance from the axis belong to the same outer edge (the
+  // fattened edge is ragged by about half the 9x9 SAD window), pixels.
+  double hand_edge_tolerance_px = 4.0;
+  // Seen from the side, the hand's centre lies this share of edge_fattening_px above the band's lowest outer
+  // pixel (the swung hand's fattened lower edge; fitted on the synthetic walks at 320x240).
+  double hand_side_lift_share = 0.5;
+  // A band edge no farther than this from the body's axis is the trunk's own (half its depth, 0.06, or half its
+  // width, 0.1, plus the edge's fattening and half a hand): that hand is over or behind the trunk, body heights.
+  double hand_over_trunk_ratio = 0.17;
 
   // Messages naming field, range and value: "pose.limbs.knee_height_ratio must be in [0.1, 0.5], got 2".
   std::vector<std::string> validate() const;
@@ -58,6 +73,9 @@ struct LimbInputs {
   // the camera, 0 toward or away; the fourth power because on a diagonal the edges at the neck are still mostly
   // the shoulders', fitted on walk-diagonal); without a heading the side-view flag's 1 or 0.
   double side_share = 0.0;
+  // The person's walking direction on the floor, a unit (x, z) vector in the camera's frame (x along the image's
+  // columns, z away from the camera); nullopt before the track has one.
+  std::optional<cv::Point2d> heading;
 };
 
 struct Limbs {
@@ -77,10 +95,11 @@ std::optional<std::array<cv::Point2d, 2>> find_shoulders(const cv::Mat& mask, co
                                                          const LimbOptions& options);
 
 // The two hands, ordered by image position along "across" (index 0 on the -across side of the axis).
-// head: level 3's head point (above the shoulders a raised hand is told from the head by it).
+// head: level 3's head point (above the shoulders a raised hand is told from the head by it); side_share as in
+// LimbInputs.
 std::optional<std::array<cv::Point2d, 2>> find_hands(const cv::Mat& mask, const cv::Point2d& neck,
                                                      const cv::Point2d& waist, const cv::Point2d& head,
-                                                     const cv::Point2d& up, double height_px,
+                                                     const cv::Point2d& up, double height_px, double side_share,
                                                      const LimbOptions& options);
 
 // Every limb joint, labelled, with the trunk (waist to neck) as the body's up; nullopt when one of them is not

@@ -1,12 +1,17 @@
 // Level-6 limb finders on hand-drawn silhouettes: a front view with the body's proportions (height 150 px:
 // shoulders 0.105 H beside the neck inside a 0.04 H round end, legs from the hips to the feet with the knees
-// half way, arms hanging beside the hips with the hands at their ends), an arm held out sideways, an arm raised
-// beside the head, a head leaning off the trunk's line, and legs that touch in one wide run.
+// half way, arms hanging beside the hips with the hands at their ends, the hands drawn fattened by half the
+// edge's fattening as a front view's are), an arm held out sideways, an arm raised beside the head, a head
+// leaning off the trunk's line, and legs that touch in one wide run; hands on straight outer edges, over the
+// trunk, and labelled on a diagonal.
 #include "pose/limb_finders.h"
 
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <vector>
 
 namespace smc::pose {
 namespace {
@@ -30,6 +35,19 @@ struct FrontFigure {
 
 // A waving right arm: the elbow out at the shoulders' height, the hand above the head's centre beside it.
 const cv::Point2d kRaisedElbow{116, 60}, kRaisedHand{112, 30};
+const cv::Size kHandSemi(4, 5);        // a hand's semi-axes at H = 150 (0.026 H wide, 0.035 H long)
+const cv::Size kFrontFattening(3, 3);  // half of edge_fattening_px, a hand's edge seen from the front
+
+// The band ends 0.42 H below the neck, 6 px below the hanging hands' centres (0.38 H): seen from the front the
+// lowest pixel of a hand's outer edge is the band's last row, so the found hand lies up to that much low.
+constexpr double kBandEndBelowHandPx = 6.0;
+
+// A hand found in a front view: across within 2 px of its centre, along the body no lower than the band's end.
+void expect_hanging_hand(const cv::Point2d& found, const cv::Point2d& drawn) {
+  EXPECT_NEAR(found.x, drawn.x, 2.0) << found;
+  EXPECT_GE(found.y, drawn.y - 1.0) << found;
+  EXPECT_LE(found.y, drawn.y + kBandEndBelowHandPx + 0.5) << found;
+}
 
 cv::Point at(const cv::Point2d& p) { return {static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y))}; }
 
@@ -47,9 +65,10 @@ cv::Mat draw(const FrontFigure& f) {
   for (const auto& [hip, foot] : {std::pair{f.hip_left, f.foot_left}, std::pair{f.hip_right, f.foot_right}}) {
     cv::line(mask, at(hip), at(foot), on, 8);
   }
-  // Arms hanging from the shoulders to the hands (4 px), hands as 8x10 ellipses; the right arm may be held out.
+  // Arms hanging from the shoulders to the hands (4 px), hands as 8x10 ellipses grown by half the edge's
+  // fattening (a front view's hands, pose/limb_finders.cpp); the right arm may be held out.
   cv::line(mask, at(sl), at(f.hand_left), on, 4);
-  cv::ellipse(mask, at(f.hand_left), cv::Size(4, 5), 0, 0, 360, on, cv::FILLED);
+  cv::ellipse(mask, at(f.hand_left), kHandSemi + kFrontFattening, 0, 0, 360, on, cv::FILLED);
   if (f.right_arm_raised) {
     cv::line(mask, at(sr), at(kRaisedElbow), on, 4);
     cv::line(mask, at(kRaisedElbow), at(kRaisedHand), on, 4);
@@ -63,7 +82,8 @@ cv::Mat draw(const FrontFigure& f) {
 }
 
 LimbInputs inputs_of(const FrontFigure& f) {
-  return {f.waist, f.neck, f.head, {f.hip_left, f.hip_right}, {f.foot_left, f.foot_right}, kHeight, false};
+  return {f.waist, f.neck, f.head,      {f.hip_left, f.hip_right}, {f.foot_left, f.foot_right}, kHeight,
+          false,   0.0,    std::nullopt};
 }
 
 TEST(LimbOptions, DefaultsAreValidAndErrorsNameTheField) {
@@ -91,9 +111,9 @@ TEST(LimbFinders, FrontViewFindsEveryLimbJointWhereItWasDrawn) {
   EXPECT_NEAR(limbs->shoulders[0].x, f.neck.x + f.shoulder_half, 2.0);  // drawn with whole pixels
   EXPECT_NEAR(limbs->shoulders[1].x, f.neck.x - f.shoulder_half, 2.0);
   EXPECT_NEAR(limbs->shoulders[0].y, f.neck.y, 0.5);
-  // Hands within a couple of pixels of their centres, left at image right (the figure faces the camera).
-  EXPECT_LT(cv::norm(limbs->hands[0] - f.hand_left), 3.0);
-  EXPECT_LT(cv::norm(limbs->hands[1] - f.hand_right), 3.0);
+  // Hands across within a couple of pixels of their centres, left at image right (the figure faces the camera).
+  expect_hanging_hand(limbs->hands[0], f.hand_left);
+  expect_hanging_hand(limbs->hands[1], f.hand_right);
 }
 
 TEST(LimbFinders, LabelsFollowTheHipsFromBehind) {
@@ -122,6 +142,78 @@ TEST(LimbFinders, SideViewHandsSwingOppositeToTheFeet) {
   EXPECT_LT(limbs->hands[1].x, f.neck.x);
 }
 
+TEST(LimbFinders, OnADiagonalTheHeadingPutsTheLeftHandOnThePersonsLeft) {
+  // Walking diagonally, the shoulders' separation shows across the image as the hips' does not (here they
+  // overlap), and the right foot a little ahead (image right) would alone put the left hand forward there.
+  FrontFigure f;
+  f.hip_left = f.hip_right = f.waist;
+  f.foot_left = {158, 176};
+  f.foot_right = {162, 176};
+  LimbInputs in = inputs_of(f);
+  in.side_view = true;
+  in.heading = cv::Point2d(0.8, 0.6);  // right and away: the person's left, (-z, x), is toward image left
+  in.side_share = std::pow(in.heading->x, 4);
+  const std::optional<Limbs> away = find_limbs(draw(f), in, LimbOptions{});
+  ASSERT_TRUE(away.has_value());
+  EXPECT_LT(away->hands[0].x, f.neck.x);
+  EXPECT_GT(away->hands[1].x, f.neck.x);
+  in.heading = cv::Point2d(0.8, -0.6);  // right and toward the camera: the left is toward image right
+  const std::optional<Limbs> toward = find_limbs(draw(f), in, LimbOptions{});
+  ASSERT_TRUE(toward.has_value());
+  EXPECT_GT(toward->hands[0].x, f.neck.x);
+  EXPECT_LT(toward->hands[1].x, f.neck.x);
+}
+
+// A trunk (half width 12 px, 0.08 H) with arms hanging on either side: the left one straight, its outer edge
+// along the axis, the right one leaning in by 2 px from the band's first row (88) to its end (a ragged edge within the
+// tolerance).
+struct HangingArms {
+  cv::Point2d neck{160, 55}, waist{160, 108}, head{160, 39};
+  cv::Mat mask = cv::Mat::zeros(kSize, CV_8UC1);
+  HangingArms(bool left_arm, bool right_arm) {
+    const cv::Scalar on(255);
+    cv::rectangle(mask, cv::Rect(148, 55, 25, 59), on, cv::FILLED);               // rows 55..113
+    if (left_arm) cv::rectangle(mask, cv::Rect(126, 60, 4, 46), on, cv::FILLED);  // x 126..129, to 105
+    if (right_arm) {
+      const std::vector<cv::Point> arm{{190, 60}, {193, 60}, {193, 88}, {191, 110}, {188, 110}};  // to 110
+      cv::fillConvexPoly(mask, arm, on);
+    }
+  }
+};
+
+TEST(LimbFinders, AHandIsTheLowestPixelOfItsOuterEdgeInsideByTheFattening) {
+  // The band (0.22 to 0.42 H below the neck: rows 88..118) holds the arms' outer edges from row 88 down: the hand
+  // is at the edge's lowest row (the leaning one's too), not its first, at the outermost pixel's distance. Seen from
+  // the front its centre lies inside the edge by half a hand and half the fattening; seen from the side by the whole
+  // fattening, and half of it above the lowest row.
+  const HangingArms arms(true, true);
+  const LimbOptions o;
+  const double half_hand = o.hand_inset_ratio * kHeight, fattening = o.edge_fattening_px;
+  const auto front = find_hands(arms.mask, arms.neck, arms.waist, arms.head, {0, -1}, kHeight, 0.0, o);
+  ASSERT_TRUE(front.has_value());
+  EXPECT_NEAR((*front)[0].x, 126 + half_hand + 0.5 * fattening, 1e-9);
+  EXPECT_NEAR((*front)[0].y, 105, 1e-9);
+  EXPECT_NEAR((*front)[1].x, 193 - half_hand - 0.5 * fattening, 1e-9);
+  EXPECT_NEAR((*front)[1].y, 110, 1e-9);
+  const auto side = find_hands(arms.mask, arms.neck, arms.waist, arms.head, {0, -1}, kHeight, 1.0, o);
+  ASSERT_TRUE(side.has_value());
+  EXPECT_NEAR((*side)[1].x, 193 - half_hand - fattening, 1e-9);
+  EXPECT_NEAR((*side)[1].y, 110 - o.hand_side_lift_share * fattening, 1e-9);
+}
+
+TEST(LimbFinders, AHandNotOutsideTheTrunkLiesHalfWayToTheAxis) {
+  // No arm on the +across side: the band's outermost pixel there is the trunk's edge (12 px < 0.17 H from the
+  // axis), so the hand is over or behind the trunk, half way from the axis to where the edge would put it.
+  const HangingArms arms(true, false);
+  const LimbOptions o;
+  const auto hands = find_hands(arms.mask, arms.neck, arms.waist, arms.head, {0, -1}, kHeight, 0.0, o);
+  ASSERT_TRUE(hands.has_value());
+  const double at_edge = 172 - o.hand_inset_ratio * kHeight - 0.5 * o.edge_fattening_px;
+  EXPECT_NEAR((*hands)[1].x, 160 + 0.5 * (at_edge - 160), 1e-9);
+  EXPECT_NEAR((*hands)[1].y, 113, 1e-9);  // the trunk edge's lowest row in the band
+  EXPECT_NEAR((*hands)[0].x, 126 + o.hand_inset_ratio * kHeight + 0.5 * o.edge_fattening_px, 1e-9);  // an arm
+}
+
 TEST(LimbFinders, AnArmHeldOutDoesNotMoveItsShoulder) {
   FrontFigure f;
   f.right_arm_out = true;
@@ -132,9 +224,9 @@ TEST(LimbFinders, AnArmHeldOutDoesNotMoveItsShoulder) {
   EXPECT_NEAR((*shoulders)[1].x, f.neck.x + f.shoulder_half, 1.5);
   // The held-out hand is the farthest pixel on its side only when it lies in the hands' band: here it is at
   // shoulder height, so the band finds the end of the arm's drop instead; the other hand is unaffected.
-  const auto hands = find_hands(mask, f.neck, f.waist, f.head, {0, -1}, kHeight, LimbOptions{});
+  const auto hands = find_hands(mask, f.neck, f.waist, f.head, {0, -1}, kHeight, 0.0, LimbOptions{});
   ASSERT_TRUE(hands.has_value());
-  EXPECT_LT(cv::norm((*hands)[1] - f.hand_left), 3.0);
+  expect_hanging_hand((*hands)[1], f.hand_left);
 }
 
 TEST(LimbFinders, AHandRaisedBesideTheHeadIsItsArmsHighestPoint) {
@@ -142,9 +234,30 @@ TEST(LimbFinders, AHandRaisedBesideTheHeadIsItsArmsHighestPoint) {
   f.right_arm_raised = true;
   const std::optional<Limbs> limbs = find_limbs(draw(f), inputs_of(f), LimbOptions{});
   ASSERT_TRUE(limbs.has_value());
-  // The hand's centre: the arm's highest pixel (the ellipse's top, 5 px above it) moved down by 0.025 H.
-  EXPECT_LT(cv::norm(limbs->hands[1] - kRaisedHand), 2.0) << limbs->hands[1];
-  EXPECT_LT(cv::norm(limbs->hands[0] - f.hand_left), 3.0);  // the other hand still hangs in its band
+  // The hand's centre: the arm's highest pixel (the ellipse's top, 5 px above it) moved down the arm (toward the
+  // piece's centroid, here nearly straight down) by 0.025 H and half the edge's fattening (a front view's).
+  const LimbOptions o;
+  const cv::Point2d top = kRaisedHand - cv::Point2d(0, kHandSemi.height);
+  const double inset_px = o.hand_inset_ratio * kHeight + 0.5 * o.edge_fattening_px;
+  EXPECT_LT(cv::norm(limbs->hands[1] - (top + cv::Point2d(0, inset_px))), 1.0) << limbs->hands[1];
+  expect_hanging_hand(limbs->hands[0], f.hand_left);  // the other hand still hangs in its band
+}
+
+TEST(LimbFinders, ARaisedArmStretchingTheHeightDoesNotLowerTheHandsBand) {
+  // The raised hand stretches the silhouette's extent along its axis (height_px) by 30 %; the hands' band is
+  // measured in the height the neck's over the floor gives (the neck at 0.818 of it), as if that were height_px.
+  FrontFigure f;
+  f.right_arm_raised = true;
+  const cv::Mat mask = draw(f);
+  const cv::Rect box = cv::boundingRect(mask);
+  LimbInputs in = inputs_of(f);
+  in.height_px = (box.y + box.height - 1 - f.neck.y) / 0.818;
+  const std::optional<Limbs> body = find_limbs(mask, in, LimbOptions{});
+  in.height_px = 1.3 * kHeight;
+  const std::optional<Limbs> stretched = find_limbs(mask, in, LimbOptions{});
+  ASSERT_TRUE(body && stretched);
+  EXPECT_LT(cv::norm(stretched->hands[0] - body->hands[0]), 1e-9) << stretched->hands[0] << body->hands[0];
+  EXPECT_LT(cv::norm(stretched->hands[1] - body->hands[1]), 1e-9) << stretched->hands[1] << body->hands[1];
 }
 
 TEST(LimbFinders, AHeadOffTheTrunksLineIsNotARaisedHand) {
@@ -155,8 +268,8 @@ TEST(LimbFinders, AHeadOffTheTrunksLineIsNotARaisedHand) {
   f.head_tilt_deg = 25.0;
   const std::optional<Limbs> limbs = find_limbs(draw(f), inputs_of(f), LimbOptions{});
   ASSERT_TRUE(limbs.has_value());
-  EXPECT_LT(cv::norm(limbs->hands[0] - f.hand_left), 3.0);
-  EXPECT_LT(cv::norm(limbs->hands[1] - f.hand_right), 3.0);
+  expect_hanging_hand(limbs->hands[0], f.hand_left);
+  expect_hanging_hand(limbs->hands[1], f.hand_right);
 }
 
 TEST(LimbFinders, SeenFromTheSideTheShouldersMoveInByTheEdgesFattening) {
@@ -193,7 +306,7 @@ TEST(LimbFinders, NothingWithoutASilhouette) {
   EXPECT_FALSE(find_limbs(empty, inputs_of(f), LimbOptions{}).has_value());
   EXPECT_FALSE(find_knee(empty, f.hip_left, f.foot_left, 178, {0, -1}, kHeight, LimbOptions{}).has_value());
   EXPECT_FALSE(find_shoulders(empty, f.neck, {0, -1}, kHeight, 0.0, LimbOptions{}).has_value());
-  EXPECT_FALSE(find_hands(empty, f.neck, f.waist, f.head, {0, -1}, kHeight, LimbOptions{}).has_value());
+  EXPECT_FALSE(find_hands(empty, f.neck, f.waist, f.head, {0, -1}, kHeight, 0.0, LimbOptions{}).has_value());
 }
 
 }  // namespace
