@@ -60,9 +60,35 @@ double one_if_nan(double value) { return std::isfinite(value) ? value : 1.0; }
 }  // namespace
 
 double combined_quality(const FrameMeasures& m) {
-  const double silhouette = one_if_nan(m.area) * one_if_nan(m.compactness) * one_if_nan(m.disparity);
+  const double silhouette =
+      one_if_nan(m.area) * one_if_nan(m.compactness) * one_if_nan(m.disparity) * one_if_nan(m.in_view);
   const double agreement = 0.5 * (one_if_nan(m.consistency) + one_if_nan(m.limbs));
   return std::clamp(silhouette * agreement, 0.0, 1.0);
+}
+
+int cut_off_px(const cv::Mat& mask, const cv::Rect& bbox, const cv::Rect& matchable) {
+  constexpr int kEdgeTolerancePx = 1;  // the closing may leave the silhouette's edge a pixel short of it
+  const cv::Rect box = bbox & cv::Rect(cv::Point(), mask.size());
+  if (box.empty()) return 0;
+  const int left_edge = matchable.x + kEdgeTolerancePx;
+  const int right_edge = matchable.x + matchable.width - 1 - kEdgeTolerancePx;
+  const int top_edge = matchable.y + kEdgeTolerancePx;
+  int left = 0, right = 0, top = 0;
+  if (box.x <= left_edge || box.x + box.width - 1 >= right_edge) {
+    for (int y = box.y; y < box.y + box.height; ++y) {
+      const cv::Mat row = mask.row(y);
+      const int left_end = std::min(left_edge, box.x + box.width - 1) + 1;
+      const int right_start = std::max(right_edge, box.x);
+      if (left_end > box.x && cv::countNonZero(row.colRange(box.x, left_end)) > 0) ++left;
+      if (right_start < box.x + box.width && cv::countNonZero(row.colRange(right_start, box.x + box.width)) > 0) {
+        ++right;
+      }
+    }
+  }
+  for (int y = box.y; y <= std::min(top_edge, box.y + box.height - 1); ++y) {
+    top = std::max(top, cv::countNonZero(mask.row(y).colRange(box.x, box.x + box.width)));
+  }
+  return std::max({left, right, top});
 }
 
 double disparity_density(const cv::Mat& disparity16, const cv::Mat& mask, int min_valid16) {
@@ -95,6 +121,7 @@ double length_consistency(double length, double reference, double tolerance) {
 FrameQuality::FrameQuality(const PoseOptions& options, const stereo::StereoOptions& stereo,
                            const stereo::RectifiedGeometry& geometry)
     : options_(options),
+      stereo_(stereo),
       min_valid16_(std::max(1, stereo.min_disparity * stereo::kDisparityScale + 1)),
       geometry_(geometry) {
   const std::vector<std::string> errors = options.validate();
@@ -191,6 +218,10 @@ FrameMeasures FrameQuality::apply(core::Skeleton& skeleton, const segment::Silho
                              ? disparity_density(disparity16(box), person.mask(box), min_valid16_)
                              : core::kNaN;
   if (std::isfinite(density)) m.disparity = std::min(1.0, density / options_.full_disparity_density);
+  if (!box.empty()) {
+    const cv::Rect matchable = stereo::matchable_area(person.mask.size(), stereo_);
+    m.in_view = 1.0 - std::min(1.0, static_cast<double>(cut_off_px(person.mask, box, matchable)) / box.height);
+  }
 
   double innovation_sum = 0;
   int compared = 0;
@@ -207,7 +238,7 @@ FrameMeasures FrameQuality::apply(core::Skeleton& skeleton, const segment::Silho
   skeleton.quality = combined_quality(m);
   for (int i = 0; i < core::kJointCount; ++i) {
     core::KeypointEstimate& joint = skeleton[static_cast<Keypoint>(i)];
-    joint.confidence = std::clamp(joint.confidence, 0.0, 1.0);
+    joint.confidence = std::clamp(joint.confidence * one_if_nan(m.in_view), 0.0, 1.0);
   }
   choose_level(skeleton, person, skeleton.quality);
   return m;

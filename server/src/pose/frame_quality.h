@@ -11,8 +11,12 @@
 //   disparity    fraction of the mask's pixels with a valid disparity, over full_disparity_density (capped);
 //   consistency  mean over the joints compared with a prediction of 1 - min(1, innovation), the tracker's
 //                Mahalanobis distance over its gate (a joint jumping away from its track is suspect);
-//   limbs        mean of the joints' limb consistency (below).
-// quality = the product of area, compactness and disparity (each a reason the silhouette may be wrong)
+//   limbs        mean of the joints' limb consistency (below);
+//   in_view      1 - the fraction of the silhouette's height along the left, right or top edge of the area
+//                where the matcher gives disparities (stereo::matchable_area): a person partly beyond it is cut
+//                there, and every joint of the model comes from the part inside (the centroid, the axis and the
+//                extremes all move with the cut).
+// quality = the product of area, compactness, disparity and in_view (each a reason the silhouette may be wrong)
 // times the mean of consistency and limbs (how well the joints agree with their history); unknown measures
 // (no history yet) count as 1.
 //
@@ -21,7 +25,7 @@
 // person's depth (the silhouette's disparity: a foot's own depth is the floor's), against the median of
 // that length over the last limb_history_frames frames it was measured: 1 - min(1, |L - median| /
 // (limb_tolerance_ratio * median)). A joint's confidence is its depth source's confidence as the tracker left
-// it (scaled down with its innovation, pose/joint_tracker.h) times its limb consistency. The hips and
+// it (scaled down with its innovation, pose/joint_tracker.h) times its limb consistency and in_view. The hips and
 // shoulders have none (their offset from the waist or neck follows the silhouette's width, i.e. the view).
 //
 // Measured on /tmp/acca/table (issue 6): the depth-source part of the confidence does not predict a pixel
@@ -55,6 +59,7 @@ struct FrameMeasures {
   double disparity = core::kNaN;
   double consistency = core::kNaN;
   double limbs = core::kNaN;
+  double in_view = core::kNaN;
 };
 
 // The combination documented above; NaN measures count as 1.
@@ -63,6 +68,9 @@ double combined_quality(const FrameMeasures& measures);
 double disparity_density(const cv::Mat& disparity16, const cv::Mat& mask, int min_valid16);
 // 1 when value equals reference, falling linearly to 0 at half or double of it.
 double ratio_score(double value, double reference);
+// The longest stretch (pixels) of the mask within bbox along the left, right or top edge of matchable: the rows
+// (or, at the top, the columns) whose mask reaches within a pixel of that edge.
+int cut_off_px(const cv::Mat& mask, const cv::Rect& bbox, const cv::Rect& matchable);
 // 1 - min(1, |length - reference| / (tolerance * reference)); 1 when reference is not positive.
 double length_consistency(double length, double reference, double tolerance);
 
@@ -87,6 +95,7 @@ class FrameQuality {
   void choose_level(core::Skeleton& skeleton, const segment::Silhouette& person, double quality) const;
 
   PoseOptions options_;
+  stereo::StereoOptions stereo_;
   int min_valid16_ = 1;
   const stereo::RectifiedGeometry& geometry_;
   std::deque<double> areas_;

@@ -53,4 +53,11 @@ MatcherKind matcher_kind_from_string(const std::string& text) {
   throw core::InputError("stereo.matcher must be \"bm\" or \"sgbm\", got \"" + text + "\"");
 }
 
+cv::Rect matchable_area(const cv::Size& image_size, const StereoOptions& options) {
+  const int half = options.block_size / 2;
+  const int left = std::max(0, options.min_disparity + options.num_disparities - 1) + half;
+  return cv::Rect(left, half, image_size.width - half - left, image_size.height - 2 * half) &
+         cv::Rect(0, 0, image_size.width, image_size.height);
+}
+
 }  // namespace smc::stereo

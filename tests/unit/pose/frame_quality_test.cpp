@@ -118,12 +118,58 @@ TEST_F(FrameQualityTest, ASteadyFrameScoresHighAndKeepsEveryJoint) {
   EXPECT_DOUBLE_EQ(m.disparity, 1.0);
   EXPECT_NEAR(m.consistency, 0.9, 1e-9);
   EXPECT_DOUBLE_EQ(m.limbs, 1.0);
+  EXPECT_DOUBLE_EQ(m.in_view, 1.0);
   EXPECT_NEAR(s.quality, 0.95, 1e-9);
   EXPECT_EQ(s.model_level, 5);
   for (const Keypoint k : core::keypoints_of_level(5)) {
     EXPECT_TRUE(s[k].found) << core::name_of(k);
     EXPECT_DOUBLE_EQ(s[k].confidence, 1.0) << core::name_of(k);
   }
+}
+
+TEST(FrameQualityMeasures, CutOffCountsTheSilhouettesStretchAlongTheMatchableAreasEdges) {
+  // 32 disparities and a 9x9 window at 320x240: disparities exist from column 35 to 315 and row 4 to 235.
+  const cv::Rect matchable = stereo::matchable_area({320, 240}, stereo::StereoOptions{});
+  EXPECT_EQ(matchable, cv::Rect(35, 4, 281, 232));
+  cv::Mat mask = cv::Mat::zeros(240, 320, CV_8UC1);
+  const cv::Rect inside(100, 40, 40, 160);
+  mask(inside).setTo(255);
+  EXPECT_EQ(cut_off_px(mask, inside, matchable), 0);
+  // A person walking in from the left: the segmentation stops where the disparities do, 60 rows along it.
+  const cv::Rect entering(35, 40, 30, 160);
+  mask.setTo(0);
+  mask(entering).setTo(255);
+  mask(cv::Rect(35, 40, 10, 100)).setTo(0);  // only the lower 60 rows reach the edge
+  EXPECT_EQ(cut_off_px(mask, entering, matchable), 60);
+  // The right edge, and the top edge (counted in columns).
+  mask.setTo(0);
+  mask(cv::Rect(290, 40, 25, 160)).setTo(255);
+  EXPECT_EQ(cut_off_px(mask, cv::Rect(290, 40, 25, 160), matchable), 160);
+  mask.setTo(0);
+  mask(cv::Rect(150, 4, 30, 160)).setTo(255);
+  EXPECT_EQ(cut_off_px(mask, cv::Rect(150, 4, 30, 160), matchable), 30);
+}
+
+TEST_F(FrameQualityTest, APersonHalfBeyondTheDisparitiesLowersTheQualityAndTheConfidences) {
+  FrameQuality quality(PoseOptions{}, stereo_, geometry_);
+  double t = 0;
+  settle(quality, 10, t);
+  // The same silhouette, moved onto the matchable area's left edge (column 35) over half its height.
+  const cv::Rect edge_box(35, 40, 40, 160);
+  segment::Silhouette cut = box_person(edge_box);
+  cut.mask(cv::Rect(35, 40, 5, 80)).setTo(0);
+  cut.area_px = cv::countNonZero(cut.mask);
+  core::Skeleton s = level5();
+  const FrameMeasures m = quality.apply(s, cut, disparity_, t);
+  EXPECT_NEAR(m.in_view, 0.5, 1e-9);
+  EXPECT_LT(s.quality, 0.5);
+  EXPECT_NEAR(s[Keypoint::kHead].confidence, 0.5, 1e-9);
+  EXPECT_TRUE(s[Keypoint::kHead].found);
+  // Wholly along the edge, no joint but the waist is kept (their confidences fall under the threshold).
+  core::Skeleton along = level5();
+  quality.apply(along, box_person(edge_box), disparity_, t + kFrameS);
+  EXPECT_FALSE(along[Keypoint::kHead].found);
+  EXPECT_TRUE(along[Keypoint::kWaist].found);
 }
 
 TEST_F(FrameQualityTest, AFootFarFromItsRunningLegLengthIsDroppedAndTheOthersKept) {
