@@ -383,6 +383,12 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
     for (const Keypoint k : {Keypoint::kWaist, Keypoint::kHipLeft, Keypoint::kHipRight}) {
       at[static_cast<std::size_t>(core::index_of(k))].x += behind * options_.waist_lean_ratio * body.height_px;
     }
+    // The neck lies on the line from the pelvis to the head, not from the centre of mass ahead of it.
+    if (level >= 3) {
+      const cv::Point2d waist = at[static_cast<std::size_t>(core::index_of(Keypoint::kWaist))];
+      const cv::Point2d head = at[static_cast<std::size_t>(core::index_of(Keypoint::kHead))];
+      at[static_cast<std::size_t>(core::index_of(Keypoint::kNeck))] = waist + (head - waist) * options_.neck_ratio;
+    }
   }
   // Likewise the trailing foot's heel: the limbs were found from the silhouette's own foot pixels (the knee on
   // the line to them, the arms' sides from the feet's order).

@@ -134,7 +134,8 @@ TEST_F(PoseFixture, WaistOffsetRaisesTheCentreOfMassAlongTheBodyInSideViews) {
 
 TEST_F(PoseFixture, WaistAndHipsMoveBackAgainstTheWalkingDirectionInSideViews) {
   // The trunk's forward lean puts the centre of mass ahead of the pelvis: waist and hips move back by
-  // waist_lean_ratio of the height, against the direction of travel, and nothing else moves.
+  // waist_lean_ratio of the height, against the direction of travel, the neck stays on the line from the moved
+  // waist to the head, and nothing else moves.
   const cv::Mat mask = test::draw_stick_figure();
   PoseOptions upright;
   upright.waist_lean_ratio = 0.0;
@@ -150,9 +151,14 @@ TEST_F(PoseFixture, WaistAndHipsMoveBackAgainstTheWalkingDirectionInSideViews) {
       EXPECT_NEAR(b[k].pixel.x - a[k].pixel.x, back * 0.02 * height_px, 0.01) << core::index_of(k);  // axis extent
       EXPECT_DOUBLE_EQ(b[k].pixel.y, a[k].pixel.y);
     }
-    for (const Keypoint k : {Keypoint::kHead, Keypoint::kNeck, Keypoint::kFootLeft, Keypoint::kFootRight}) {
+    for (const Keypoint k : {Keypoint::kHead, Keypoint::kFootLeft, Keypoint::kFootRight}) {
       EXPECT_EQ(b[k].pixel, a[k].pixel) << core::index_of(k);
     }
+    const cv::Point2d on_line =
+        b[Keypoint::kWaist].pixel + (b[Keypoint::kHead].pixel - b[Keypoint::kWaist].pixel) * leaning.neck_ratio;
+    EXPECT_NEAR(cv::norm(b[Keypoint::kNeck].pixel - on_line), 0.0, 1e-9);
+    EXPECT_NEAR(b[Keypoint::kNeck].pixel.x - a[Keypoint::kNeck].pixel.x,
+                back * (1.0 - leaning.neck_ratio) * 0.02 * height_px, 0.01);
   }
   // Facing or backing the camera there is no lean across the image.
   EXPECT_EQ(estimate(mask, leaning, Direction::kBackToFront)[Keypoint::kWaist].pixel,
