@@ -53,7 +53,10 @@ struct PoseOptions {
   // Walking parallel to the camera the trunk leans forward, which puts the silhouette's centre of mass ahead of
   // the pelvis: the waist is moved back against the walking direction by this fraction of the body height.
   double waist_lean_ratio = 0.02;
-  double hip_inward_ratio = 0.5;           // hips moved inward from the silhouette edge, fraction of half width
+  // Hips moved inward from the silhouette edge, fraction of the half width. Seen from the front the edge at the
+  // hips is the hanging arm's, fattened by the SAD window: at 0.5 the hips were 3.5-4.5 px too far out on
+  // walk-toward and walk-away (0.7 measured best of 0.35-0.9 on the synthetic scenarios at 320x240).
+  double hip_inward_ratio = 0.7;
   double hip_inward_ratio_lateral = 0.85;  // the same when walking parallel to the camera (side view)
   double joint_depth_offset_m = 0.08;      // joints lie behind the surface the camera sees: pushed back along the ray
   // Depth of the trunk's joints (head, neck, waist, hips, shoulders; pose/joint_depth.h): the interquartile mean

@@ -265,10 +265,11 @@ TEST_F(PoseFixture, HipsAreInsideTheTorsoOnBothSides) {
   ASSERT_EQ(s.model_level, 5);
   const cv::Point2d left = s[Keypoint::kHipLeft].pixel, right = s[Keypoint::kHipRight].pixel;
   EXPECT_GT(left.x, right.x);  // facing the camera
-  // Torso columns 148..172: the edges moved halfway in toward the centre of mass.
+  // Torso columns 148..172: the edges moved hip_inward_ratio of the way in toward the centre of mass.
   const double waist_x = s[Keypoint::kWaist].pixel.x;
-  EXPECT_NEAR(right.x, 148 + 0.5 * (waist_x - 148), 1.0);
-  EXPECT_NEAR(left.x, 172 + 0.5 * (waist_x - 172), 1.0);
+  const double inward = PoseOptions{}.hip_inward_ratio;
+  EXPECT_NEAR(right.x, 148 + inward * (waist_x - 148), 1.0);
+  EXPECT_NEAR(left.x, 172 + inward * (waist_x - 172), 1.0);
   EXPECT_NEAR(left.y, s[Keypoint::kWaist].pixel.y, 0.5);  // on the scan through the centre of mass
   EXPECT_NEAR(right.y, s[Keypoint::kWaist].pixel.y, 0.5);
   EXPECT_TRUE(figure.torso.contains(cv::Point(left)));
