@@ -127,13 +127,19 @@ TEST(LimbFinders, LabelsFollowTheHipsFromBehind) {
   EXPECT_LT(limbs->knees[0].x, f.neck.x);
 }
 
+// The figure seen from the side: both hips at the waist, the feet where given.
+FrontFigure side_figure(const cv::Point2d& foot_left, const cv::Point2d& foot_right) {
+  FrontFigure f;
+  f.hip_left = f.hip_right = f.waist;
+  f.foot_left = foot_left;
+  f.foot_right = foot_right;
+  return f;
+}
+
 TEST(LimbFinders, SideViewHandsSwingOppositeToTheFeet) {
   // Walking to image right, seen from the side: the right foot forward (image right), so the left arm is
   // forward and the left hand is the one at image right.
-  FrontFigure f;
-  f.hip_left = f.hip_right = f.waist;
-  f.foot_right = {178, 176};
-  f.foot_left = {142, 176};
+  const FrontFigure f = side_figure({142, 176}, {178, 176});
   LimbInputs in = inputs_of(f);
   in.side_view = true;
   const std::optional<Limbs> limbs = find_limbs(draw(f), in, LimbOptions{});
@@ -145,10 +151,7 @@ TEST(LimbFinders, SideViewHandsSwingOppositeToTheFeet) {
 TEST(LimbFinders, OnADiagonalTheHeadingPutsTheLeftHandOnThePersonsLeft) {
   // Walking diagonally, the shoulders' separation shows across the image as the hips' does not (here they
   // overlap), and the right foot a little ahead (image right) would alone put the left hand forward there.
-  FrontFigure f;
-  f.hip_left = f.hip_right = f.waist;
-  f.foot_left = {158, 176};
-  f.foot_right = {162, 176};
+  const FrontFigure f = side_figure({158, 176}, {162, 176});
   LimbInputs in = inputs_of(f);
   in.side_view = true;
   in.heading = cv::Point2d(0.8, 0.6);  // right and away: the person's left, (-z, x), is toward image left
