@@ -9,6 +9,35 @@ namespace smc::pose {
 namespace {
 
 constexpr double kStepPx = 0.5;
+// Two eq. 3.8/3.9 tips closer than this (body heights: a foot's length, about 0.15, plus the fattening of the
+// mask) may both lie on one foot.
+constexpr double kOneFootSpanRatio = 0.2;
+// A pixel this much (body heights) farther from the planted tip than the other tip is beyond the planted foot:
+// it is the other foot.
+constexpr double kBeyondFootRatio = 0.12;
+// The feet's band: the rows this far (body heights) above the lowest foot row. A lifted foot swings about 0.1
+// above the floor (plus a few rows where it is farther from the camera); the knees lie above, at about 0.28.
+constexpr double kFeetBandRatio = 0.12;
+
+// The pixel of rows [first_row, last_row] of the mask farthest from p.
+std::optional<cv::Point> farthest_from(const cv::Mat& mask, const cv::Rect& bbox, const cv::Point& p, int first_row,
+                                       int last_row) {
+  std::optional<cv::Point> best;
+  double best_d2 = -1.0;
+  for (int y = std::max(first_row, bbox.y); y <= std::min(last_row, bbox.y + bbox.height - 1); ++y) {
+    int first = 0, last = 0;
+    if (!row_span(mask.ptr<unsigned char>(y), bbox.x, bbox.x + bbox.width, first, last)) continue;
+    // The distance is convex in x: a row's farthest pixel is one of its two outermost ones.
+    for (const int x : {first, last}) {
+      const double d2 = (x - p.x) * (x - p.x) + (y - p.y) * (y - p.y);
+      if (d2 > best_d2) {
+        best_d2 = d2;
+        best = cv::Point(x, y);
+      }
+    }
+  }
+  return best;
+}
 
 }  // namespace
 
@@ -70,6 +99,22 @@ std::array<std::optional<cv::Point>, 2> farthest_lower_pixels(const cv::Mat& mas
     }
   }
   return best;
+}
+
+std::array<std::optional<cv::Point>, 2> separate_feet(const cv::Mat& mask, const cv::Rect& bbox,
+                                                      const std::array<std::optional<cv::Point>, 2>& tips,
+                                                      double height_px) {
+  if (!tips[0] || !tips[1]) return tips;
+  const double separation_px = cv::norm(*tips[0] - *tips[1]);
+  if (separation_px >= kOneFootSpanRatio * height_px) return tips;  // one tip on each foot
+  // The planted foot is the lower one; the lifted foot is the band's pixel farthest from it, if any lies beyond it.
+  const cv::Point planted = tips[0]->y >= tips[1]->y ? *tips[0] : *tips[1];
+  const int lowest_row = planted.y;
+  const int band_top = lowest_row - static_cast<int>(std::lround(kFeetBandRatio * height_px));
+  const std::optional<cv::Point> other = farthest_from(mask, bbox, planted, band_top, lowest_row);
+  if (!other || cv::norm(*other - planted) < separation_px + kBeyondFootRatio * height_px) return tips;
+  if (other->x < planted.x) return {other, planted};
+  return {planted, other};
 }
 
 cv::Point2d local_centroid(const cv::Mat& mask, const cv::Point& p, double radius_px, int first_row) {

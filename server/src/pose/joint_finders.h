@@ -30,6 +30,16 @@ std::optional<cv::Point2d> march_to_edge(const cv::Mat& mask, const cv::Point2d&
 std::array<std::optional<cv::Point>, 2> farthest_lower_pixels(const cv::Mat& mask, const cv::Rect& bbox,
                                                               const cv::Point2d& com, int first_row);
 
+// Eq. 3.8/3.9 miss a lifted foot on the planted foot's side of x_com: the planted foot, lower, is farther from
+// the centre of mass on both sides, so both tips fall on it. When the tips lie within kOneFootSpanRatio body
+// heights of each other, the lower (planted) tip stays and the other becomes the pixel of the feet's band (the
+// kFeetBandRatio rows above the planted tip) farthest from it, if that lies beyond the planted foot (farther than
+// the other tip by kBeyondFootRatio); else (feet together, a frontal stance) the tips are kept. Index 0 stays at
+// the smaller x.
+std::array<std::optional<cv::Point>, 2> separate_feet(const cv::Mat& mask, const cv::Rect& bbox,
+                                                      const std::array<std::optional<cv::Point>, 2>& tips,
+                                                      double height_px);
+
 // Centroid of the mask's pixels within radius_px of p (p itself when none), only those at first_row or below.
 cv::Point2d local_centroid(const cv::Mat& mask, const cv::Point& p, double radius_px, int first_row = 0);
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "stereo/matcher.h"
 
@@ -20,8 +21,12 @@ constexpr double kContinuityScaleRatio = 0.1;
 constexpr double kFacingVoteWeight = 2.0;  // the image order facing or backing the camera outweighs depth order
 constexpr double kLateralScaleM = 0.1;     // separation along the left axis that is clear evidence
 constexpr std::size_t kHeadingFrames = 15;
-constexpr double kMinHeadingTravelM = 0.2;  // standing sways and depth noise move it less
-constexpr double kMaxEvidence = 1.2;        // capped, so that a wrong identity is outvoted within a few frames
+// Standing sways move the centre less; a walker travels this far in about 3 frames (1.2 m/s at 30 fps), so the
+// first steps of a walk get their heading early. A single glitched centre does not pass: see robust_travel_m.
+constexpr double kMinHeadingTravelM = 0.1;
+// The median step needs at least this many steps: of two, one glitch would be the median.
+constexpr std::size_t kMinHeadingSteps = 3;
+constexpr double kMaxEvidence = 1.2;  // capped, so that a wrong identity is outvoted within a few frames
 // Assumed votes (standing, facing the camera) hold the evidence this low: the first measured vote, when the
 // person starts walking, overrides them (about one weak vote; measured on walk-right-left's first frames).
 constexpr double kMaxAssumedEvidence = 0.1;
@@ -43,6 +48,24 @@ SideVote lateral_vote(const cv::Point2d& difference_xz, const cv::Point2d& headi
   vote.heading_xz = heading_xz;
   vote.difference_xz = difference_xz;
   return vote;
+}
+
+// The track's travel as its number of steps times its median step (per axis, x and z): walking moves the
+// centre by about the same step every frame, a standing person's single glitch is one outlying step.
+double robust_travel_m(const std::deque<cv::Point3d>& track) {
+  std::vector<double> dx, dz;
+  for (std::size_t i = 1; i < track.size(); ++i) {
+    dx.push_back(track[i].x - track[i - 1].x);
+    dz.push_back(track[i].z - track[i - 1].z);
+  }
+  if (dx.size() < kMinHeadingSteps) return 0.0;
+  const auto median = [](std::vector<double>& v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t mid = v.size() / 2;
+    return v.size() % 2 == 1 ? v[mid] : 0.5 * (v[mid - 1] + v[mid]);
+  };
+  const double steps = static_cast<double>(dx.size());
+  return steps * std::hypot(median(dx), median(dz));
 }
 
 }  // namespace
@@ -108,6 +131,9 @@ std::optional<cv::Point2d> HeadingTracker::heading() const {
   const cv::Point2d travel(track_.back().x - track_.front().x, track_.back().z - track_.front().z);
   const double length = cv::norm(travel);
   if (length < kMinHeadingTravelM) return std::nullopt;
+  // One glitched centre (a segmentation jump, a depth outlier) moves the chord as much as a few strides: the
+  // travel must also hold for the typical frame's step, which a single jump does not change.
+  if (robust_travel_m(track_) < kMinHeadingTravelM) return std::nullopt;
   return travel * (1.0 / length);
 }
 

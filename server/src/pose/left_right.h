@@ -74,7 +74,8 @@ SideVote side_vote(core::Direction direction, double disparity_difference_px, do
 SideVote heading_vote(const std::array<cv::Point3d, 2>& candidates_m, const cv::Point2d& heading_xz);
 
 // The heading from the centre of mass over the last frames; none while the person moves less than
-// kMinHeadingTravelM over them (standing).
+// kMinHeadingTravelM over them (standing), measured both as the chord and as the median step times the steps
+// (at least 3): a single glitched centre moves the chord, not the median step.
 class HeadingTracker {
  public:
   void observe(const cv::Point3d& com_m);

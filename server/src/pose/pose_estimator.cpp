@@ -142,8 +142,10 @@ void move_trailing_foot_ahead(cv::Point2d& a, cv::Point2d& b, core::Direction di
 }
 
 std::optional<Pair> find_feet(const Body& body, const PoseOptions& options) {
-  const std::array<std::optional<cv::Point>, 2> tips =
-      farthest_lower_pixels(body.feet_mask, body.feet_bbox, body.com, body.regions.split_row);  // eq. 3.8, 3.9
+  const std::array<std::optional<cv::Point>, 2> tips = separate_feet(
+      body.feet_mask, body.feet_bbox,
+      farthest_lower_pixels(body.feet_mask, body.feet_bbox, body.com, body.regions.split_row),  // eq. 3.8, 3.9
+      body.height_px);
   const double radius_px = std::max(1.0, options.foot_radius_ratio * body.height_px);
   const int foot_rows = static_cast<int>(std::lround(options.foot_height_ratio * body.height_px));
   Pair feet;

@@ -34,6 +34,37 @@ TEST(FarthestLowerPixels, OnlyLookBelowTheCentreOfMass) {
   EXPECT_GE(feet[1]->x, regions.whole.centroid.x);
 }
 
+TEST(SeparateFeet, FindsTheLiftedFootOnThePlantedFootsSide) {
+  // A leg standing left of the centre of mass and a lifted foot just above the floor further left: both
+  // eq. 3.8/3.9 tips fall on the planted foot, which is lower and so farther from the centre of mass.
+  cv::Mat mask = cv::Mat::zeros(test::kImageSize, CV_8UC1);
+  cv::rectangle(mask, cv::Rect(140, 40, 40, 80), cv::Scalar(255), cv::FILLED);   // trunk, height 160 in all
+  cv::rectangle(mask, cv::Rect(140, 120, 12, 80), cv::Scalar(255), cv::FILLED);  // planted leg
+  cv::line(mask, {146, 150}, {110, 184}, cv::Scalar(255), 8);                    // lifted leg and foot
+  const cv::Rect bbox = cv::boundingRect(mask);
+  const cv::Point2d com(148, 100);
+  const auto tips = farthest_lower_pixels(mask, bbox, com, 120);
+  ASSERT_TRUE(tips[0] && tips[1]);
+  ASSERT_LT(cv::norm(*tips[0] - *tips[1]), 15.0) << *tips[0] << *tips[1];  // both on the planted foot
+  const auto feet = separate_feet(mask, bbox, tips, bbox.height);
+  ASSERT_TRUE(feet[0] && feet[1]);
+  EXPECT_LE(cv::norm(cv::Point2d(*feet[0]) - cv::Point2d(110, 184)), 6.0) << *feet[0];  // the lifted foot
+  EXPECT_EQ(feet[1]->y, 199);                                                           // the planted foot
+}
+
+TEST(SeparateFeet, KeepsTipsOnTwoFeetAndFeetTogether) {
+  const cv::Mat spread = test::draw_inverted_v({125, 200}, {195, 200});
+  const cv::Rect spread_box = cv::boundingRect(spread);
+  const std::array<std::optional<cv::Point>, 2> apart = {cv::Point(125, 200), cv::Point(195, 200)};
+  EXPECT_TRUE(separate_feet(spread, spread_box, apart, spread_box.height) == apart);
+  // Feet together: one block, nothing beyond the planted foot.
+  cv::Mat together = cv::Mat::zeros(test::kImageSize, CV_8UC1);
+  cv::rectangle(together, cv::Rect(140, 40, 30, 161), cv::Scalar(255), cv::FILLED);
+  const cv::Rect box = cv::boundingRect(together);
+  const std::array<std::optional<cv::Point>, 2> tips = {cv::Point(140, 200), cv::Point(169, 200)};
+  EXPECT_TRUE(separate_feet(together, box, tips, box.height) == tips);
+}
+
 TEST(LocalCentroid, MovesATipTowardTheFoot) {
   const cv::Mat mask = test::draw_inverted_v();
   const cv::Point2d refined = local_centroid(mask, {125, 200}, 8.0);

@@ -223,5 +223,24 @@ TEST(SideKeeper, FollowsTheHeadingThroughATurn) {
   EXPECT_EQ(left, 0);
 }
 
+TEST(HeadingTracker, AStartingWalkGetsItsHeadingWithinAFewFrames) {
+  // 0.045 m a frame (1.35 m/s at 30 fps) to -x: the heading exists after three steps (0.135 m).
+  HeadingTracker tracker;
+  for (int frame = 0; frame < 4; ++frame) tracker.observe({-0.045 * frame, 1.0, 3.5});
+  ASSERT_TRUE(tracker.heading());
+  EXPECT_LT(tracker.heading()->x, -0.99);
+}
+
+TEST(HeadingTracker, OneGlitchedCentreIsNoHeading) {
+  // A standing person whose first centre is 0.15 m off (the segmentation's first frame): the chord covers
+  // the minimum travel, the typical step does not.
+  HeadingTracker tracker;
+  tracker.observe({-0.15, 1.0, 3.5});
+  for (int frame = 0; frame < 10; ++frame) {
+    tracker.observe({0.005 * (frame % 2), 1.0, 3.5});
+    EXPECT_FALSE(tracker.heading()) << "frame " << frame;
+  }
+}
+
 }  // namespace
 }  // namespace smc::pose
