@@ -31,7 +31,9 @@ const worldOf = (point) => [point.x, -point.y, -point.z];
 
 // The scene's joints and the frame drawn, read together so they belong to each other.
 async function sceneNow(page) {
-  return page.evaluate(() => ({ frames: window.__smc.frames(), people: window.__smc.scenePeople() }));
+  return page.evaluate(() => ({
+    frames: window.__smc.frames(), people: window.__smc.scenePeople(), scales: window.__smc.sceneScales(),
+  }));
 }
 
 test('the 3D skeleton follows the frames and matches the last WebSocket frame', async () => {
@@ -41,7 +43,7 @@ test('the 3D skeleton follows the frames and matches the last WebSocket frame', 
   const lags = [];
   for (let attempt = 0; attempt < 40 && (matched < 5 || seen.size < 5); attempt += 1) {
     await sleep(120);
-    const { frames, people } = await sceneNow(view.page);
+    const { frames, people, scales } = await sceneNow(view.page);
     // The page draws the newest frame it had at its last animation frame: at most a few frames behind what
     // arrived since, however slowly this (software-rendered) browser draws.
     const lastOnTheWire = JSON.parse(view.frames[view.frames.length - 1]).index;
@@ -59,6 +61,12 @@ test('the 3D skeleton follows the frames and matches the last WebSocket frame', 
       worldOf(point).forEach((value, axis) => {
         assert.ok(Math.abs(scene[name][axis] - value) < 1e-9, `${name}[${axis}]: scene ${scene[name][axis]}, frame ${value}`);
       });
+    }
+    // Each sphere's size follows its joint's confidence: 0.4 of full at 0, full at 1.
+    for (const [name, point] of expected) {
+      const size = 0.4 + 0.6 * Math.min(Math.max(point.confidence, 0), 1);
+      assert.ok(Math.abs(scales[0].joints[name] - size) < 1e-9,
+                `${name}: sphere scale ${scales[0].joints[name]}, confidence ${point.confidence}`);
     }
     matched += 1;
     seen.add(payload.index);

@@ -1,17 +1,26 @@
 // The skeletons of the newest frame: per person, a sphere per key point with 3D coordinates and a cylinder per
 // bone of the person's model level (frame.people[].bones), coloured by the person's own side (left orange,
-// right blue, centre light), plus the person's 3D bounding box (frame boxes.box3d). Meshes are made once and
-// reused: a frame only moves, scales and hides them.
+// right blue, centre light), plus the person's 3D bounding box (frame boxes.box3d). A sphere's size follows its
+// joint's confidence, down to kMinJointScale of its radius at 0, so a coach sees which joints the server trusts
+// less (a person partly out of view, a joint far from its track). Meshes are made once and reused: a frame only
+// moves, scales and hides them.
 import * as THREE from 'three';
 import { has3d, kKeypoints, sideOf, worldFromCamera } from './protocol.js';
 
 const kMaxPeople = 4;
 const kMaxBones = 24;
 const kJointRadiusM = 0.045;
+const kMinJointScale = 0.4;
 const kBoneRadiusM = 0.02;
 const kColours = { left: 0xff8a3d, right: 0x3db2ff, centre: 0xeef1f4 };
 
 const up = new THREE.Vector3(0, 1, 0);
+
+// A joint sphere's scale for a confidence in 0..1 (a missing confidence counts as full).
+export function jointScale(confidence) {
+  const c = Number.isFinite(confidence) ? Math.min(Math.max(confidence, 0), 1) : 1;
+  return kMinJointScale + (1 - kMinJointScale) * c;
+}
 
 function boneSide(a, b) {
   const sa = sideOf(a);
@@ -57,7 +66,9 @@ class PersonView {
     for (const [name, mesh] of this.joints) {
       const point = person.joints[name];
       mesh.visible = has3d(point);
-      if (mesh.visible) mesh.position.fromArray(worldFromCamera(point.x, point.y, point.z, world));
+      if (!mesh.visible) continue;
+      mesh.position.fromArray(worldFromCamera(point.x, point.y, point.z, world));
+      mesh.scale.setScalar(jointScale(point.confidence));
     }
     let used = 0;
     for (const [from, to] of person.bones) {
@@ -95,6 +106,13 @@ class PersonView {
     for (const [name, mesh] of this.joints) if (mesh.visible) out[name] = mesh.position.toArray();
     return out;
   }
+
+  // Key point name -> scale of the visible spheres (read by the test hook).
+  scales() {
+    const out = {};
+    for (const [name, mesh] of this.joints) if (mesh.visible) out[name] = mesh.scale.x;
+    return out;
+  }
 }
 
 export class SkeletonView {
@@ -126,5 +144,9 @@ export class SkeletonView {
 
   positions() {
     return this.people.filter((view) => view.id !== null).map((view) => ({ id: view.id, joints: view.positions() }));
+  }
+
+  scales() {
+    return this.people.filter((view) => view.id !== null).map((view) => ({ id: view.id, joints: view.scales() }));
   }
 }

@@ -14,6 +14,8 @@ export function installTestHook(parts) {
     drawnFrame: () => copy(parts.drawn()),
     // [{id, joints: {name: [x, y, z] world}}] as placed in the scene now.
     scenePeople: () => copy(parts.skeleton?.positions() ?? []),
+    // [{id, joints: {name: scale}}]: the spheres' sizes, which follow the joints' confidence.
+    sceneScales: () => copy(parts.skeleton?.scales() ?? []),
     chartPoints: () => parts.charts.points(),
     preview: () => ({ channel: parts.preview.channel, loaded: parts.preview.loaded,
                       naturalWidth: parts.preview.img.naturalWidth, src: parts.preview.img.getAttribute('src') }),
