@@ -74,11 +74,11 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // target 0.03; measured 0.106; detect: issue 6 target 0.95; measured 0.893; outliers: issue 6 target 0.01;
       // measured 0.111.
       {"turn", {2.9, 2.7, 4.6, 4.7, 7.0, 8.0, 6.0, 5.0, 10.0, 137.0, 172.0, 0.16, 0.85, 0.18, 0.05}},
-      // stand-wave (on 2026-12-14) head: issue 6 target 2.9; measured 3.02; waist: issue 6 target 2.8; measured 4.71;
-      // hips: issue 6 target 3.7; measured 4.2; hands: issue 6 target 10.0; measured 12.92; mm_core: issue 6
-      // target 60.0; measured 90.0; mm_feet: issue 6 target 90.0; measured 98.0; swap: issue 6 target 0.03; measured
-      // 0.034; detect: issue 6 target 0.95; measured 0.742; outliers: issue 6 target 0.01; measured 0.22.
-      {"stand-wave", {3.5, 2.7, 5.4, 4.9, 7.0, 8.0, 6.0, 5.0, 14.6, 103.0, 112.0, 0.09, 0.7, 0.29, 0.05}},
+      // stand-wave (on 2026-12-14) waist: issue 6 target 2.8; measured 4.64; hips: issue 6 target 3.7; measured 4.12;
+      // hands: issue 6 target 10.0; measured 12.44; mm_core: issue 6 target 60.0; measured 82.0; mm_feet: issue 6
+      // target 90.0; measured 96.0; swap: issue 6 target 0.03; measured 0.031; detect: issue 6 target 0.95; measured
+      // 0.742; outliers: issue 6 target 0.01; measured 0.196.
+      {"stand-wave", {2.9, 2.7, 5.3, 4.8, 7.0, 8.0, 6.0, 5.0, 14.1, 94.0, 110.0, 0.09, 0.7, 0.26, 0.05}},
       // clutter (on 2026-12-14) head: issue 6 target 2.9; measured 3.26; neck: issue 6 target 2.7; measured 2.97;
       // waist: issue 6 target 2.8; measured 4.13; hips: issue 6 target 3.7; measured 4.27; mm_core: issue 6
       // target 60.0; measured 115.0; mm_feet: issue 6 target 90.0; measured 128.0; swap: issue 6 target 0.03; measured

@@ -14,6 +14,9 @@ namespace {
 constexpr double kSeedQuantile = 0.75;  // of the disparities under the motion mask: the nearest surface
 constexpr int kMinSeedSamples = 10;
 constexpr double kPersonBoxMargin = 0.1;  // of the box height: the person's box grown for a frame's movement
+// The tallest person the window must hold above the motion's lowest row: where only the legs move (the first
+// steps, a person walking away), the window grown around the motion alone stops below the head.
+constexpr double kTallestPersonM = 2.1;
 
 cv::Rect grown_box(const cv::Rect& box) {
   const int margin = static_cast<int>(std::lround(kPersonBoxMargin * box.height));
@@ -94,6 +97,10 @@ bool Segmenter::motion_seed(const cv::Mat& motion, const cv::Mat& previous_dispa
   if (!disparity_px || !(*disparity_px > 0)) return false;
   seed.disparity_px = *disparity_px;
   seed.window = grown_window(stats.bbox);
+  // Up to a tall person's height above the motion's lowest row, at the mover's depth (H f / Z = H d / B).
+  const int tallest_px = static_cast<int>(std::ceil(kTallestPersonM * seed.disparity_px / geometry_.baseline_m));
+  const int top = std::max(0, stats.bbox.y + stats.bbox.height - tallest_px);
+  if (top < seed.window.y) seed.window = cv::Rect(seed.window.x, top, seed.window.width, seed.window.br().y - top);
   seed.person_box = grown_box(stats.bbox);
   // The remembered body too, so that it is segmented whole even when only an arm moves.
   if (memory_.valid) {

@@ -180,6 +180,30 @@ TEST(Segmenter, SegmentsTheWholeBodyWhenOnlyAnArmMoves) {
   }
 }
 
+TEST(Segmenter, TheFirstStepsSegmentTheWholeBodyWhenOnlyTheLegsMove) {
+  // A person first seen starting to walk (or walking away, the upper body barely changing in the image): only
+  // the lowest 30 rows move. The window around that motion alone would stop 10 rows above it; it reaches up a
+  // tall person's height at the mover's depth, so the whole body is segmented from the first frame.
+  const Scene scene;
+  MotionSegmenter segmenter(SegmentOptions{}, scene.geometry());
+  const int x = 60;
+  const cv::Rect legs(x, Scene::kTop + Scene::kHeight - 30, Scene::kWidth, 30);
+  cv::RNG rng(5);
+  bool found = false;
+  for (int frame = 0; frame < 4 && !found; ++frame) {
+    cv::Mat left = scene.left(x);
+    rng.fill(left(legs), cv::RNG::UNIFORM, 0, 256);  // the legs' texture changes every frame: motion there only
+    const SegmentationResult& result = segmenter.segment(left, scene.disparity(x));
+    if (result.people.empty()) continue;
+    found = true;
+    const cv::Rect box = result.people[0].bbox;
+    EXPECT_EQ(box.y, Scene::kTop) << frame;
+    EXPECT_EQ(box.x, x) << frame;
+    EXPECT_EQ(box.y + box.height - 1, kLowestKeptRow) << frame;
+  }
+  EXPECT_TRUE(found);
+}
+
 TEST(Segmenter, KeepsTheBodyWhenOnlyADetachedArmOverlapsTheMotion) {
   // The waving arm is cut off from the body by a disparity gap: the component that overlaps the motion is
   // the arm alone, and the remembered body is kept with it.
