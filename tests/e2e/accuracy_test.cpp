@@ -49,11 +49,11 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // measured 3.41; mm_core: issue 6 target 60.0; measured 110.0; mm_feet: issue 6 target 90.0; measured 108.0;
       // detect: issue 6 target 0.95; measured 0.78; outliers: issue 6 target 0.01; measured 0.055.
       {"walk-left-right", {3.7, 2.7, 4.0, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 126.0, 123.0, 0.03, 0.74, 0.12, 0.05}},
-      // walk-right-left (on 2026-12-14) head: issue 6 target 2.9; measured 3.36; neck: issue 6 target 2.7;
-      // measured 3.07; waist: issue 6 target 2.8; measured 4.36; hips: issue 6 target 3.7; measured 4.64; mm_core:
-      // issue 6 target 60.0; measured 125.0; mm_feet: issue 6 target 90.0; measured 122.0; swap: issue 6 target 0.03;
-      // measured 0.052; detect: issue 6 target 0.95; measured 0.657; outliers: issue 6 target 0.01; measured 0.159.
-      {"walk-right-left", {3.9, 3.6, 5.0, 5.3, 7.0, 8.0, 6.0, 5.0, 10.0, 142.0, 139.0, 0.11, 0.61, 0.22, 0.05}},
+      // walk-right-left (on 2026-12-14) head: issue 6 target 2.9; measured 3.45; neck: issue 6 target 2.7;
+      // measured 3.16; waist: issue 6 target 2.8; measured 4.36; hips: issue 6 target 3.7; measured 4.75; mm_core:
+      // issue 6 target 60.0; measured 126.0; mm_feet: issue 6 target 90.0; measured 128.0; swap: issue 6 target 0.03;
+      // measured 0.056; detect: issue 6 target 0.95; measured 0.829; outliers: issue 6 target 0.01; measured 0.195.
+      {"walk-right-left", {4.0, 3.7, 5.0, 5.5, 7.0, 8.0, 6.0, 5.0, 10.0, 144.0, 146.0, 0.11, 0.78, 0.26, 0.05}},
       // walk-toward (on 2026-12-14) head: issue 6 target 2.9; measured 4.28; neck: issue 6 target 2.7; measured 2.95;
       // feet: issue 6 target 7.0; measured 7.76; mm_core: issue 6 target 60.0; measured 103.0; mm_feet: issue 6
       // target 90.0; measured 322.0; detect: issue 6 target 0.95; measured 0.932; outliers: issue 6 target 0.01;
@@ -69,37 +69,38 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // target 60.0; measured 126.0; mm_feet: issue 6 target 90.0; measured 200.0; swap: issue 6 target 0.03; measured
       // 0.117; detect: issue 6 target 0.95; measured 0.938; outliers: issue 6 target 0.01; measured 0.17.
       {"walk-diagonal", {4.3, 3.7, 5.9, 6.3, 7.0, 8.0, 6.0, 5.0, 10.0, 144.0, 227.0, 0.17, 0.89, 0.23, 0.05}},
-      // turn (on 2026-12-14) waist: issue 6 target 2.8; measured 3.97; hips: issue 6 target 3.7; measured 4.05;
-      // mm_core: issue 6 target 60.0; measured 120.0; mm_feet: issue 6 target 90.0; measured 151.0; swap: issue 6
-      // target 0.03; measured 0.106; detect: issue 6 target 0.95; measured 0.893; outliers: issue 6 target 0.01;
-      // measured 0.111.
-      {"turn", {2.9, 2.7, 4.6, 4.7, 7.0, 8.0, 6.0, 5.0, 10.0, 137.0, 172.0, 0.16, 0.85, 0.18, 0.05}},
+      // turn (on 2026-12-14) head: issue 6 target 2.9; measured 3.01; waist: issue 6 target 2.8; measured 3.97; hips:
+      // issue 6 target 3.7; measured 4.1; mm_core: issue 6 target 60.0; measured 120.0; mm_feet: issue 6 target 90.0;
+      // measured 153.0; swap: issue 6 target 0.03; measured 0.104; detect: issue 6 target 0.95; measured 0.918;
+      // outliers: issue 6 target 0.01; measured 0.111.
+      {"turn", {3.5, 2.7, 4.6, 4.7, 7.0, 8.0, 6.0, 5.0, 10.0, 137.0, 174.0, 0.16, 0.87, 0.18, 0.05}},
       // stand-wave (on 2026-12-14) waist: issue 6 target 2.8; measured 4.64; hips: issue 6 target 3.7; measured 4.12;
       // hands: issue 6 target 10.0; measured 12.44; mm_core: issue 6 target 60.0; measured 82.0; mm_feet: issue 6
       // target 90.0; measured 96.0; swap: issue 6 target 0.03; measured 0.031; detect: issue 6 target 0.95; measured
       // 0.742; outliers: issue 6 target 0.01; measured 0.196.
       {"stand-wave", {2.9, 2.7, 5.3, 4.8, 7.0, 8.0, 6.0, 5.0, 14.1, 94.0, 110.0, 0.09, 0.7, 0.26, 0.05}},
-      // clutter (on 2026-12-14) head: issue 6 target 2.9; measured 3.26; neck: issue 6 target 2.7; measured 2.97;
-      // waist: issue 6 target 2.8; measured 4.13; hips: issue 6 target 3.7; measured 4.27; mm_core: issue 6
-      // target 60.0; measured 115.0; mm_feet: issue 6 target 90.0; measured 128.0; swap: issue 6 target 0.03; measured
-      // 0.031; detect: issue 6 target 0.95; measured 0.805; outliers: issue 6 target 0.01; measured 0.098.
-      {"clutter", {3.8, 3.5, 4.8, 4.9, 7.0, 8.0, 6.0, 5.0, 10.0, 131.0, 146.0, 0.09, 0.76, 0.16, 0.05}},
-      // tour (on 2026-12-14) head: issue 6 target 2.9; measured 4.06; neck: issue 6 target 2.7; measured 3.27; waist:
-      // issue 6 target 2.8; measured 4.1; hips: issue 6 target 3.7; measured 3.95; mm_core: issue 6 target 60.0;
-      // measured 113.0; mm_feet: issue 6 target 90.0; measured 185.0; swap: issue 6 target 0.03; measured 0.137;
-      // detect: issue 6 target 0.95; measured 0.859; outliers: issue 6 target 0.01; measured 0.129.
-      {"tour", {4.7, 3.8, 4.7, 4.6, 7.0, 8.0, 6.0, 5.0, 10.0, 129.0, 210.0, 0.19, 0.81, 0.19, 0.05}},
+      // clutter (on 2026-12-14) head: issue 6 target 2.9; measured 3.28; neck: issue 6 target 2.7; measured 3.0; waist:
+      // issue 6 target 2.8; measured 4.13; hips: issue 6 target 3.7; measured 4.3; mm_core: issue 6 target 60.0;
+      // measured 115.0; mm_feet: issue 6 target 90.0; measured 128.0; swap: issue 6 target 0.03; measured 0.031;
+      // detect: issue 6 target 0.95; measured 0.829; outliers: issue 6 target 0.01; measured 0.098.
+      {"clutter", {3.8, 3.5, 4.8, 5.0, 7.0, 8.0, 6.0, 5.0, 10.0, 131.0, 146.0, 0.09, 0.78, 0.16, 0.05}},
+      // tour (on 2026-12-14) head: issue 6 target 2.9; measured 4.8; neck: issue 6 target 2.7; measured 3.9; waist:
+      // issue 6 target 2.8; measured 4.1; hips: issue 6 target 3.7; measured 4.46; shoulders: issue 6 target 5.0;
+      // measured 5.11; mm_core: issue 6 target 60.0; measured 120.0; mm_feet: issue 6 target 90.0; measured 186.0;
+      // swap: issue 6 target 0.03; measured 0.141; detect: issue 6 target 0.95; measured 0.896; outliers: issue 6
+      // target 0.01; measured 0.138.
+      {"tour", {5.5, 4.5, 4.7, 5.1, 7.0, 8.0, 6.0, 5.9, 10.0, 137.0, 211.0, 0.2, 0.85, 0.2, 0.05}},
       // shadow (on 2026-12-14) head: issue 6 target 2.9; measured 2.91; waist: issue 6 target 2.8; measured 2.98;
       // mm_core: issue 6 target 60.0; measured 101.0; mm_feet: issue 6 target 90.0; measured 117.0; detect: issue 6
       // target 0.95; measured 0.756; outliers: issue 6 target 0.01; measured 0.067.
       {"shadow", {3.4, 2.7, 3.5, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 116.0, 134.0, 0.03, 0.71, 0.13, 0.05}},
-      // near-wall (on 2026-12-14) head: issue 6 target 2.9; measured 5.25; neck: issue 6 target 2.7; measured 7.54;
-      // waist: issue 6 target 2.8; measured 25.49; hips: issue 6 target 3.7; measured 15.63; feet: issue 6 target 7.0;
-      // measured 15.94; feet_lr: issue 6 target 8.0; measured 26.61; knees: issue 6 target 6.0; measured 14.42;
-      // shoulders: issue 6 target 5.0; measured 8.05; hands: issue 6 target 10.0; measured 22.58; mm_core: issue 6
-      // target 60.0; measured 413.0; mm_feet: issue 6 target 90.0; measured 277.0; swap: issue 6 target 0.03; measured
-      // 0.638; detect: issue 6 target 0.95; measured 0.673; outliers: issue 6 target 0.01; measured 0.829.
-      {"near-wall", {6.0, 8.6, 28.7, 17.7, 18.0, 30.0, 16.3, 9.2, 25.4, 465.0, 313.0, 0.69, 0.63, 0.89, 0.05}},
+      // near-wall (on 2026-12-14) head: issue 6 target 2.9; measured 5.36; neck: issue 6 target 2.7; measured 7.75;
+      // waist: issue 6 target 2.8; measured 25.49; hips: issue 6 target 3.7; measured 15.67; feet: issue 6 target 7.0;
+      // measured 16.08; feet_lr: issue 6 target 8.0; measured 26.66; knees: issue 6 target 6.0; measured 14.46;
+      // shoulders: issue 6 target 5.0; measured 8.06; hands: issue 6 target 10.0; measured 22.55; mm_core: issue 6
+      // target 60.0; measured 413.0; mm_feet: issue 6 target 90.0; measured 278.0; swap: issue 6 target 0.03; measured
+      // 0.632; detect: issue 6 target 0.95; measured 0.679; outliers: issue 6 target 0.01; measured 0.829.
+      {"near-wall", {6.2, 8.8, 28.7, 17.7, 18.2, 30.0, 16.3, 9.2, 25.4, 465.0, 314.0, 0.69, 0.63, 0.89, 0.05}},
   };
   return bounds;
 }

@@ -57,6 +57,12 @@ void push_bounded(std::deque<double>& history, double value, std::size_t capacit
 
 double one_if_nan(double value) { return std::isfinite(value) ? value : 1.0; }
 
+// A joint's confidence falls with the share of the person in view down to this factor, not to 0: the cut share
+// counts every row that touches the edge, so a person with only the leading arm and leg beyond it already scores
+// near 0 while the head and the trunk are still right (dropping them cost 6-8 points of detection on
+// walk-right-left seed 13); the quality takes the share whole.
+constexpr double kMinInViewFactor = 0.3;
+
 }  // namespace
 
 double combined_quality(const FrameMeasures& m) {
@@ -238,7 +244,7 @@ FrameMeasures FrameQuality::apply(core::Skeleton& skeleton, const segment::Silho
   skeleton.quality = combined_quality(m);
   for (int i = 0; i < core::kJointCount; ++i) {
     core::KeypointEstimate& joint = skeleton[static_cast<Keypoint>(i)];
-    joint.confidence = std::clamp(joint.confidence * one_if_nan(m.in_view), 0.0, 1.0);
+    joint.confidence = std::clamp(joint.confidence * std::max(kMinInViewFactor, one_if_nan(m.in_view)), 0.0, 1.0);
   }
   choose_level(skeleton, person, skeleton.quality);
   return m;

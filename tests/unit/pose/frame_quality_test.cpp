@@ -165,11 +165,14 @@ TEST_F(FrameQualityTest, APersonHalfBeyondTheDisparitiesLowersTheQualityAndTheCo
   EXPECT_LT(s.quality, 0.5);
   EXPECT_NEAR(s[Keypoint::kHead].confidence, 0.5, 1e-9);
   EXPECT_TRUE(s[Keypoint::kHead].found);
-  // Wholly along the edge, no joint but the waist is kept (their confidences fall under the threshold).
+  // Wholly along the edge the quality is 0, and the confidences fall to 0.3 of what they were, not to 0: the
+  // head and trunk of a person whose leading limbs are cut are still right, and stay.
   core::Skeleton along = level5();
-  quality.apply(along, box_person(edge_box), disparity_, t + kFrameS);
-  EXPECT_FALSE(along[Keypoint::kHead].found);
-  EXPECT_TRUE(along[Keypoint::kWaist].found);
+  const FrameMeasures all_cut = quality.apply(along, box_person(edge_box), disparity_, t + kFrameS);
+  EXPECT_DOUBLE_EQ(all_cut.in_view, 0.0);
+  EXPECT_DOUBLE_EQ(along.quality, 0.0);
+  EXPECT_TRUE(along[Keypoint::kHead].found);
+  EXPECT_NEAR(along[Keypoint::kHead].confidence, 0.3, 1e-9);
 }
 
 TEST_F(FrameQualityTest, AFootFarFromItsRunningLegLengthIsDroppedAndTheOthersKept) {
