@@ -34,7 +34,7 @@ class WalkedDistance {
     if (std::isfinite(s.walking_speed_mps)) {
       // The first walking speed of a track stands for the stretch before it, whose chords it replaces; later
       // ones (after a frame without one) keep the chords walked in between.
-      const double since_s = walking_known_ ? s.time_s - last_.time_s : s.time_s - track_start_s_;
+      const double since_s = s.time_s - (walking_known_ ? last_time_s_ : track_start_s_);
       if (walking_known_) distance_m_ += chords_m_;
       if (s.walking_speed_mps >= kStandingSpeedMps) distance_m_ += s.walking_speed_mps * since_s;
       walking_known_ = true;
@@ -46,7 +46,7 @@ class WalkedDistance {
       chords_m_ += std::hypot(s.x - chord_start_.x, s.y - chord_start_.y, s.z - chord_start_.z);
       chord_start_ = s;
     }
-    last_ = s;
+    last_time_s_ = s.time_s;
     has_last_ = true;
   }
   // A frame without the person (or without a centre of mass): the track is broken.
@@ -63,12 +63,12 @@ class WalkedDistance {
   int step_frames_;
   double distance_m_ = 0.0;
   double chords_m_ = 0.0;  // the current track's raw chords since the walking speed was last known
-  double track_start_s_ = 0.0;
+  double track_start_s_ = 0.0, last_time_s_ = 0.0;
   bool walking_known_ = false;
   // Plain members with a flag rather than std::optional: GCC 12 misreads optional's storage here as
   // uninitialised (-Wmaybe-uninitialized).
   bool has_last_ = false;
-  Sample last_, chord_start_;
+  Sample chord_start_;
 };
 
 }  // namespace smc::core

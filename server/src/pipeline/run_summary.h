@@ -7,7 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
-#include <optional>
 
 #include "core/result.h"
 #include "core/walked_distance.h"

@@ -79,16 +79,16 @@ int cut_off_px(const cv::Mat& mask, const cv::Rect& bbox, const cv::Rect& matcha
   const int left_edge = matchable.x + kEdgeTolerancePx;
   const int right_edge = matchable.x + matchable.width - 1 - kEdgeTolerancePx;
   const int top_edge = matchable.y + kEdgeTolerancePx;
+  // The box's columns at or beyond each side edge: [box.x, left_end) and [right_start, box end).
+  const int box_end = box.x + box.width;
+  const int left_end = std::min(left_edge + 1, box_end);
+  const int right_start = std::max(right_edge, box.x);
   int left = 0, right = 0, top = 0;
-  if (box.x <= left_edge || box.x + box.width - 1 >= right_edge) {
+  if (left_end > box.x || right_start < box_end) {
     for (int y = box.y; y < box.y + box.height; ++y) {
       const cv::Mat row = mask.row(y);
-      const int left_end = std::min(left_edge, box.x + box.width - 1) + 1;
-      const int right_start = std::max(right_edge, box.x);
       if (left_end > box.x && cv::countNonZero(row.colRange(box.x, left_end)) > 0) ++left;
-      if (right_start < box.x + box.width && cv::countNonZero(row.colRange(right_start, box.x + box.width)) > 0) {
-        ++right;
-      }
+      if (right_start < box_end && cv::countNonZero(row.colRange(right_start, box_end)) > 0) ++right;
     }
   }
   for (int y = box.y; y <= std::min(top_edge, box.y + box.height - 1); ++y) {

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <optional>
 #include <utility>
-#include <vector>
 
 #include "stereo/matcher.h"
 
@@ -53,19 +52,20 @@ SideVote lateral_vote(const cv::Point2d& difference_xz, const cv::Point2d& headi
 // The track's travel as its number of steps times its median step (per axis, x and z): walking moves the
 // centre by about the same step every frame, a standing person's single glitch is one outlying step.
 double robust_travel_m(const std::deque<cv::Point3d>& track) {
-  std::vector<double> dx, dz;
-  for (std::size_t i = 1; i < track.size(); ++i) {
-    dx.push_back(track[i].x - track[i - 1].x);
-    dz.push_back(track[i].z - track[i - 1].z);
+  const std::size_t steps = track.empty() ? 0 : track.size() - 1;
+  if (steps < kMinHeadingSteps) return 0.0;
+  // The track holds at most kHeadingFrames centres: fixed arrays, no allocation per frame.
+  std::array<double, kHeadingFrames> dx{}, dz{};
+  for (std::size_t i = 0; i < steps; ++i) {
+    dx[i] = track[i + 1].x - track[i].x;
+    dz[i] = track[i + 1].z - track[i].z;
   }
-  if (dx.size() < kMinHeadingSteps) return 0.0;
-  const auto median = [](std::vector<double>& v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t mid = v.size() / 2;
-    return v.size() % 2 == 1 ? v[mid] : 0.5 * (v[mid - 1] + v[mid]);
+  const auto median = [steps](std::array<double, kHeadingFrames>& v) {
+    std::sort(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(steps));
+    const std::size_t mid = steps / 2;
+    return steps % 2 == 1 ? v[mid] : 0.5 * (v[mid - 1] + v[mid]);
   };
-  const double steps = static_cast<double>(dx.size());
-  return steps * std::hypot(median(dx), median(dz));
+  return static_cast<double>(steps) * std::hypot(median(dx), median(dz));
 }
 
 }  // namespace

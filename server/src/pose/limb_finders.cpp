@@ -189,14 +189,15 @@ struct HandBand {
   std::array<std::optional<BandPixel>, 2> tip;
 };
 
-// The silhouette pixels from from_px to to_px below the neck, with their distance beside the axis (axis_across,
-// pointing along +across).
-std::vector<BandPixel> pixels_between(const cv::Mat& mask, const cv::Point2d& neck, const cv::Point2d& up,
-                                      const cv::Point2d& axis_across, double from_px, double to_px) {
+// Calls visit(pixel) for every silhouette pixel from from_px to to_px below the neck, with its distance beside
+// the axis (axis_across, pointing along +across); the band is walked again rather than stored, so that no pixel
+// list is allocated per frame.
+template <typename Visit>
+void for_each_pixel_between(const cv::Mat& mask, const cv::Point2d& neck, const cv::Point2d& up,
+                            const cv::Point2d& axis_across, double from_px, double to_px, Visit visit) {
   // The rows the part can cover (the axis leans at most ~25 degrees).
   const int first_row = std::max(0, static_cast<int>(std::floor(neck.y + 0.85 * from_px)) - 1);
   const int last_row = std::min(mask.rows - 1, static_cast<int>(std::ceil(neck.y + to_px)) + 1);
-  std::vector<BandPixel> pixels;
   for (int y = first_row; y <= last_row; ++y) {
     const unsigned char* row = mask.ptr<unsigned char>(y);
     for (int x = 0; x < mask.cols; ++x) {
@@ -205,10 +206,9 @@ std::vector<BandPixel> pixels_between(const cv::Mat& mask, const cv::Point2d& ne
       const double below = (p - neck).dot(-up);
       if (below < from_px || below > to_px) continue;
       const double beside = (p - neck).dot(axis_across);
-      pixels.push_back({p, below, std::abs(beside), beside < 0.0 ? std::size_t{0} : std::size_t{1}});
+      visit(BandPixel{p, below, std::abs(beside), beside < 0.0 ? std::size_t{0} : std::size_t{1}});
     }
   }
-  return pixels;
 }
 
 // The unit direction across the body's axis (the line through neck and waist, the trunk), along +across.
@@ -225,17 +225,18 @@ HandBand scan_hand_band(const cv::Mat& mask, const cv::Point2d& neck, const cv::
   const cv::Point2d axis_across = axis_across_of(neck, waist, up);
   HandBand band;
   band.outward_of_first = -axis_across;
-  const std::vector<BandPixel> pixels = pixels_between(mask, neck, up, axis_across, options.hand_top_ratio * height_px,
-                                                       options.hand_bottom_ratio * height_px);
-  for (const BandPixel& px : pixels) band.outermost[px.side] = std::max(band.outermost[px.side], px.beside);
+  const double from_px = options.hand_top_ratio * height_px, to_px = options.hand_bottom_ratio * height_px;
+  for_each_pixel_between(mask, neck, up, axis_across, from_px, to_px, [&band](const BandPixel& px) {
+    band.outermost[px.side] = std::max(band.outermost[px.side], px.beside);
+  });
   // The hand's end: across, the outermost pixel; along the body, the lowest pixel within the edge's raggedness
   // of it (a hanging arm's outer edge runs nearly along the axis, so the outermost pixel alone lies anywhere
   // from the elbow down; the hand is the arm's lowest part).
-  for (const BandPixel& px : pixels) {
+  for_each_pixel_between(mask, neck, up, axis_across, from_px, to_px, [&band, &options](const BandPixel& px) {
     const std::optional<BandPixel>& best = band.tip[px.side];
     const bool outer = px.beside >= band.outermost[px.side] - options.hand_edge_tolerance_px;
     if (outer && (!best || px.below > best->below)) band.tip[px.side] = px;
-  }
+  });
   return band;
 }
 

@@ -68,10 +68,10 @@ struct LimbInputs {
   cv::Point2d waist, neck, head;
   std::array<cv::Point2d, 2> hips, feet;
   double height_px = 0.0;  // the body's extent along its axis
-  bool side_view = false;  // walking parallel to the camera
   // How much of the view is from the side, 0..1: x^4 of the unit heading on the floor (1 walking parallel to
   // the camera, 0 toward or away; the fourth power because on a diagonal the edges at the neck are still mostly
-  // the shoulders', fitted on walk-diagonal); without a heading the side-view flag's 1 or 0.
+  // the shoulders', fitted on walk-diagonal); without a heading 1 or 0 from the direction class (walking
+  // parallel to the camera or not).
   double side_share = 0.0;
   // The person's walking direction on the floor, a unit (x, z) vector in the camera's frame (x along the image's
   // columns, z away from the camera); nullopt before the track has one.

@@ -284,7 +284,9 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
 
   const int max_level = options_.model_level == 0 ? core::kMaxModelLevel : options_.model_level;
   std::array<cv::Point2d, core::kKeypointCount> at{};
-  auto set = [&at](Keypoint k, const cv::Point2d& p) { at[static_cast<std::size_t>(core::index_of(k))] = p; };
+  // The point of a key point in at[] (every later stage reads and moves them there).
+  auto point = [&at](Keypoint k) -> cv::Point2d& { return at[static_cast<std::size_t>(core::index_of(k))]; };
+  auto set = [&point](Keypoint k, const cv::Point2d& p) { point(k) = p; };
 
   // Level 1: a vertical bar through the centre of mass from the highest to the lowest row.
   int level = 1;
@@ -357,14 +359,12 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   // Level 6: knees, shoulders and hands from the level-5 joints (pose/limb_finders.h); only when asked for,
   // auto stays at level 5 until the limbs are reliable (tests/e2e/accuracy_test.cpp measures them).
   if (options_.model_level >= 6 && level == 5) {
-    const auto point = [&at](Keypoint k) { return at[static_cast<std::size_t>(core::index_of(k))]; };
     const LimbInputs limb_inputs{point(Keypoint::kWaist),
                                  point(Keypoint::kNeck),
                                  point(Keypoint::kHead),
                                  {point(Keypoint::kHipLeft), point(Keypoint::kHipRight)},
                                  {point(Keypoint::kFootLeft), point(Keypoint::kFootRight)},
                                  body.height_px,
-                                 lateral,
                                  heading ? std::pow(heading->x, 4) : (lateral ? 1.0 : 0.0),
                                  heading};
     if (const std::optional<Limbs> limbs = find_limbs(body.feet_mask, limb_inputs, LimbOptions{})) {
@@ -383,25 +383,22 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   if (lateral && level >= 2) {
     const double behind = direction == core::Direction::kLeftToRight ? -1.0 : 1.0;
     for (const Keypoint k : {Keypoint::kWaist, Keypoint::kHipLeft, Keypoint::kHipRight}) {
-      at[static_cast<std::size_t>(core::index_of(k))].x += behind * options_.waist_lean_ratio * body.height_px;
+      point(k).x += behind * options_.waist_lean_ratio * body.height_px;
     }
     // The neck lies on the line from the pelvis to the head, not from the centre of mass ahead of it.
     if (level >= 3) {
-      const cv::Point2d waist = at[static_cast<std::size_t>(core::index_of(Keypoint::kWaist))];
-      const cv::Point2d head = at[static_cast<std::size_t>(core::index_of(Keypoint::kHead))];
-      at[static_cast<std::size_t>(core::index_of(Keypoint::kNeck))] = waist + (head - waist) * options_.neck_ratio;
+      const cv::Point2d waist = point(Keypoint::kWaist), head = point(Keypoint::kHead);
+      point(Keypoint::kNeck) = waist + (head - waist) * options_.neck_ratio;
     }
   }
   // Likewise the trailing foot's heel: the limbs were found from the silhouette's own foot pixels (the knee on
   // the line to them, the arms' sides from the feet's order).
   if (level >= 4) {
-    move_trailing_foot_ahead(at[static_cast<std::size_t>(core::index_of(Keypoint::kFootLeft))],
-                             at[static_cast<std::size_t>(core::index_of(Keypoint::kFootRight))], direction,
+    move_trailing_foot_ahead(point(Keypoint::kFootLeft), point(Keypoint::kFootRight), direction,
                              options_.trailing_foot_ahead_ratio * body.height_px);
   }
 
   skeleton.model_level = level;
-  const auto point = [&at](Keypoint k) { return at[static_cast<std::size_t>(core::index_of(k))]; };
   std::optional<JointDepth> body_parts;
   if (options_.trunk_depth_from_torso) {
     body_parts.emplace(

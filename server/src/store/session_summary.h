@@ -13,7 +13,6 @@
 #include <cstdint>
 #include <deque>
 #include <limits>
-#include <optional>
 
 #include "core/keypoints.h"
 #include "core/walked_distance.h"

@@ -82,8 +82,7 @@ cv::Mat draw(const FrontFigure& f) {
 }
 
 LimbInputs inputs_of(const FrontFigure& f) {
-  return {f.waist, f.neck, f.head,      {f.hip_left, f.hip_right}, {f.foot_left, f.foot_right}, kHeight,
-          false,   0.0,    std::nullopt};
+  return {f.waist, f.neck, f.head, {f.hip_left, f.hip_right}, {f.foot_left, f.foot_right}, kHeight, 0.0, std::nullopt};
 }
 
 TEST(LimbOptions, DefaultsAreValidAndErrorsNameTheField) {
@@ -141,7 +140,7 @@ TEST(LimbFinders, SideViewHandsSwingOppositeToTheFeet) {
   // forward and the left hand is the one at image right.
   const FrontFigure f = side_figure({142, 176}, {178, 176});
   LimbInputs in = inputs_of(f);
-  in.side_view = true;
+  in.side_share = 1.0;  // seen from the side
   const std::optional<Limbs> limbs = find_limbs(draw(f), in, LimbOptions{});
   ASSERT_TRUE(limbs.has_value());
   EXPECT_GT(limbs->hands[0].x, f.neck.x);
@@ -153,7 +152,6 @@ TEST(LimbFinders, OnADiagonalTheHeadingPutsTheLeftHandOnThePersonsLeft) {
   // overlap), and the right foot a little ahead (image right) would alone put the left hand forward there.
   const FrontFigure f = side_figure({158, 176}, {162, 176});
   LimbInputs in = inputs_of(f);
-  in.side_view = true;
   in.heading = cv::Point2d(0.8, 0.6);  // right and away: the person's left, (-z, x), is toward image left
   in.side_share = std::pow(in.heading->x, 4);
   const std::optional<Limbs> away = find_limbs(draw(f), in, LimbOptions{});
