@@ -100,7 +100,7 @@ struct Rectified {
 void BM_StereoFullFrame(benchmark::State& state) {
   const SingleThread single;
   const Rectified pairs(recording());
-  const stereo::Matcher matcher(pipeline::Config{}.stereo);
+  stereo::Matcher matcher(pipeline::Config{}.stereo);
   cv::Mat disparity;
   std::size_t i = 0;
   for (auto _ : state) {

@@ -225,7 +225,7 @@ FrameMeasures FrameQuality::apply(core::Skeleton& skeleton, const segment::Silho
                              : core::kNaN;
   if (std::isfinite(density)) m.disparity = std::min(1.0, density / options_.full_disparity_density);
   if (!box.empty()) {
-    const cv::Rect matchable = stereo::matchable_area(person.mask.size(), stereo_);
+    const cv::Rect matchable = stereo::matchable_area(person.mask.size(), stereo_, person.disparity_px);
     m.in_view = 1.0 - std::min(1.0, static_cast<double>(cut_off_px(person.mask, box, matchable)) / box.height);
   }
 

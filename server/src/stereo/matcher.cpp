@@ -1,6 +1,7 @@
 #include "stereo/matcher.h"
 
 #include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 
@@ -49,10 +50,43 @@ Matcher::Matcher(const StereoOptions& options) : options_(options) {
   if (supports_regions() && options.band_split) matchers_[1] = create_matcher(options);
 }
 
-void Matcher::compute(const cv::Mat& left, const cv::Mat& right, cv::Mat& disparity16) const {
+void Matcher::compute(const cv::Mat& left, const cv::Mat& right, cv::Mat& disparity16) {
   SMC_CHECK(left.type() == CV_8UC1 && right.type() == CV_8UC1, "grey 8-bit images expected");
   SMC_CHECK(left.size() == right.size(), left.size() << " vs " << right.size());
-  matchers_[0]->compute(left, right, disparity16);
+  match_padded(0, left, right, disparity16);
+}
+
+int Matcher::left_padding_px() const {
+  const int max_disparity = std::max(0, options_.min_disparity + options_.num_disparities - 1);
+  return max_disparity + options_.block_size / 2 + kPrefilterSize / 2 + 1;
+}
+
+void Matcher::match_padded(int slot, const cv::Mat& left, const cv::Mat& right, cv::Mat& disparity16) {
+  // The matcher gives nothing in its input's first (max disparity + block/2) columns. Beyond the image's left
+  // edge both images are continued with their first column, so that those columns get the disparities whose
+  // match lies inside the right image; a larger one meets the flat continuation, which does not match a
+  // textured window (and fails the uniqueness test where the window is flat too).
+  const auto index = static_cast<std::size_t>(slot);
+  const int pad = left_padding_px();
+  cv::copyMakeBorder(left, padded_left_[index], 0, 0, pad, 0, cv::BORDER_REPLICATE);
+  cv::copyMakeBorder(right, padded_right_[index], 0, 0, pad, 0, cv::BORDER_REPLICATE);
+  matchers_[index]->compute(padded_left_[index], padded_right_[index], padded_disparity_[index]);
+  padded_disparity_[index](cv::Rect(pad, 0, left.cols, left.rows)).copyTo(disparity16);
+  drop_matches_beyond_right_edge(disparity16);
+}
+
+void Matcher::drop_matches_beyond_right_edge(cv::Mat& disparity16) const {
+  // A match whose window in the right image reaches the continuation compared the copies of one column, not
+  // the right image (measured: floor pixels there kept a detached blob in shadow seed 101's silhouette).
+  const short invalid = invalid_value();
+  const int reach = options_.block_size / 2;
+  const int columns = std::min(disparity16.cols, options_.min_disparity + options_.num_disparities + reach);
+  for (int y = 0; y < disparity16.rows; ++y) {
+    short* row = disparity16.ptr<short>(y);
+    for (int x = 0; x < columns; ++x) {
+      if (row[x] > (x - reach) * kDisparityScale) row[x] = invalid;
+    }
+  }
 }
 
 cv::Rect Matcher::crop_for(const cv::Rect& region, cv::Size image) const {
@@ -104,7 +138,13 @@ void Matcher::match_crop(int slot, const cv::Mat& left, const cv::Mat& right, co
                          cv::Mat& disparity16) {
   const cv::Rect crop = crop_for(region, left.size());
   cv::Mat& scratch = crop_disparity_[static_cast<std::size_t>(slot)];
-  matchers_[static_cast<std::size_t>(slot)]->compute(left(crop), right(crop), scratch);
+  // A crop at the image's left edge is continued beyond it as the full frame is, so that its disparities are
+  // the full frame's; elsewhere the crop already holds the matcher's reach.
+  if (crop.x == 0) {
+    match_padded(slot, left(crop), right(crop), scratch);
+  } else {
+    matchers_[static_cast<std::size_t>(slot)]->compute(left(crop), right(crop), scratch);
+  }
   scratch(region - crop.tl()).copyTo(disparity16(region));
 }
 

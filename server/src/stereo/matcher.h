@@ -1,6 +1,9 @@
 // Correlation stereo on a rectified grey pair (report 2.1.1 eq. 2.4 SAD, 3.3): OpenCV's StereoBM, the same
 // SAD block matching as the Bumblebee's Triclops, or StereoSGBM as an option. Output: CV_16S disparity in
 // OpenCV's fixed point (pixels * 16), negative where there is none.
+// Left edge: StereoBM gives nothing in its input's first (max disparity + block/2) columns. Both images are
+// continued beyond their left edge by their first column, and a disparity whose window in the right image
+// reaches that continuation is dropped, so a column has every disparity whose match the right image holds.
 // Region-of-interest stereo (issue 7): compute_region() matches only a crop around a region, grown by the reach
 // of the prefilter, the correlation window and the disparity range (plus a margin for the speckle filter), and
 // copies the region's disparities into the full-size output, so that inside the region they are those of the
@@ -29,7 +32,7 @@ class Matcher {
   explicit Matcher(const StereoOptions& options);
 
   // left/right: rectified 8-bit grey of equal size; disparity16 is reused when already allocated.
-  void compute(const cv::Mat& left, const cv::Mat& right, cv::Mat& disparity16) const;
+  void compute(const cv::Mat& left, const cv::Mat& right, cv::Mat& disparity16);
   const StereoOptions& options() const { return options_; }
 
   bool supports_regions() const { return options_.matcher == MatcherKind::kBlockMatching; }
@@ -57,12 +60,18 @@ class Matcher {
   static cv::Rect band_of(const cv::Rect& region, int band, int bands);
 
  private:
+  // Columns both images are continued by beyond their left edge: the matcher's blind stretch there.
+  int left_padding_px() const;
+  void match_padded(int slot, const cv::Mat& left, const cv::Mat& right, cv::Mat& disparity16);
+  // Drops the disparities whose correlation window in the right image reaches beyond its left edge.
+  void drop_matches_beyond_right_edge(cv::Mat& disparity16) const;
   void match_crop(int slot, const cv::Mat& left, const cv::Mat& right, const cv::Rect& region, cv::Mat& disparity16);
 
   StereoOptions options_;
   // One StereoBM and one scratch crop per band: a StereoBM is not reentrant.
   std::array<cv::Ptr<cv::StereoMatcher>, kBands> matchers_;
   std::array<cv::Mat, kBands> crop_disparity_;
+  std::array<cv::Mat, kBands> padded_left_, padded_right_, padded_disparity_;
 };
 
 }  // namespace smc::stereo

@@ -53,10 +53,11 @@ struct StereoOptions {
 // options with num_disparities raised to cover nearest_depth_m for a rig of focal_px * baseline_m (pixel metres).
 StereoOptions with_depth_range(const StereoOptions& options, double focal_baseline_px_m);
 
-// The part of a left image of this size where the matcher can give a disparity: left of it the right image
-// holds no match over the whole range, and the correlation window needs its half size at every edge (at
-// 320x240 with 32 disparities and 9x9: columns 35..315, rows 4..235).
-cv::Rect matchable_area(const cv::Size& image_size, const StereoOptions& options);
+// The part of a left image of this size where the matcher can give a surface at this disparity (pixels) its
+// disparity: left of it the surface's correlation window in the right image reaches beyond that image's left
+// edge (stereo/matcher.h drops such matches), and the window needs its half size at every edge (at 320x240
+// with a 9x9 window, a surface at disparity 10: columns 14..315, rows 4..235).
+cv::Rect matchable_area(const cv::Size& image_size, const StereoOptions& options, double surface_disparity_px);
 
 std::string to_string(MatcherKind kind);
 // Parses "bm" or "sgbm"; throws core::InputError otherwise.

@@ -128,9 +128,12 @@ TEST_F(FrameQualityTest, ASteadyFrameScoresHighAndKeepsEveryJoint) {
 }
 
 TEST(FrameQualityMeasures, CutOffCountsTheSilhouettesStretchAlongTheMatchableAreasEdges) {
-  // 32 disparities and a 9x9 window at 320x240: disparities exist from column 35 to 315 and row 4 to 235.
-  const cv::Rect matchable = stereo::matchable_area({320, 240}, stereo::StereoOptions{});
+  // A 9x9 window at 320x240: a surface at disparity 31 (the range's largest) has disparities from column 35
+  // to 315 and row 4 to 235; one at 10.2 from column 15 (its match is inside the right image from column 11).
+  const cv::Rect matchable = stereo::matchable_area({320, 240}, stereo::StereoOptions{}, 31.0);
   EXPECT_EQ(matchable, cv::Rect(35, 4, 281, 232));
+  EXPECT_EQ(stereo::matchable_area({320, 240}, stereo::StereoOptions{}, 10.2), cv::Rect(15, 4, 301, 232));
+  EXPECT_EQ(stereo::matchable_area({320, 240}, stereo::StereoOptions{}, 99.0), matchable);
   cv::Mat mask = cv::Mat::zeros(240, 320, CV_8UC1);
   const cv::Rect inside(100, 40, 40, 160);
   mask(inside).setTo(255);
@@ -154,10 +157,15 @@ TEST_F(FrameQualityTest, APersonHalfBeyondTheDisparitiesLowersTheQualityAndTheCo
   FrameQuality quality(PoseOptions{}, stereo_, geometry_);
   double t = 0;
   settle(quality, 10, t);
-  // The same silhouette, moved onto the matchable area's left edge (column 35) over half its height.
-  const cv::Rect edge_box(35, 40, 40, 160);
+  // At column 35, where the matcher's range once ended, a person at disparity 10 is wholly in view.
+  core::Skeleton at_35 = level5();
+  EXPECT_DOUBLE_EQ(quality.apply(at_35, box_person(cv::Rect(35, 40, 40, 160)), disparity_, t).in_view, 1.0);
+  t += kFrameS;
+  // The same silhouette, moved onto the matchable area's left edge (column 14 at disparity 10) over half its
+  // height.
+  const cv::Rect edge_box(14, 40, 40, 160);
   segment::Silhouette cut = box_person(edge_box);
-  cut.mask(cv::Rect(35, 40, 5, 80)).setTo(0);
+  cut.mask(cv::Rect(14, 40, 5, 80)).setTo(0);
   cut.area_px = cv::countNonZero(cut.mask);
   core::Skeleton s = level5();
   const FrameMeasures m = quality.apply(s, cut, disparity_, t);

@@ -55,6 +55,47 @@ TEST(MatcherRegion, CropHoldsTheRegionAndTheDisparityReach) {
   EXPECT_EQ(matcher.crop_for(cv::Rect(0, 0, 320, 240), size), cv::Rect(0, 0, 320, 240));
 }
 
+// A plane at disparity 6: right(x - 6) = left(x), and the right image sees 6 columns of the plane beyond the
+// left image's right edge; the left image's first 6 columns are beyond the right image's left edge.
+void make_plane_pair(cv::Size size, cv::Mat& left, cv::Mat& right) {
+  constexpr int kDisparity = 6;
+  cv::Mat texture(size.height, size.width + kDisparity, CV_8UC1);
+  cv::RNG rng(11);
+  rng.fill(texture, cv::RNG::UNIFORM, 0, 256);
+  cv::GaussianBlur(texture, texture, cv::Size(3, 3), 0.8);
+  texture(cv::Rect(0, 0, size.width, size.height)).copyTo(left);
+  texture(cv::Rect(kDisparity, 0, size.width, size.height)).copyTo(right);
+}
+
+TEST(MatcherLeftEdge, ColumnsLeftOfTheDisparityRangeGetTheDisparitiesWhoseMatchIsInTheRightImage) {
+  const cv::Size size(320, 240);
+  cv::Mat left, right;
+  make_plane_pair(size, left, right);
+  StereoOptions options;  // 32 disparities, 9x9: StereoBM alone gives nothing left of column 35
+  Matcher full_matcher(options), region_matcher(options);
+  cv::Mat full;
+  full_matcher.compute(left, right, full);
+  const cv::Rect edge(10, 20, 25, 200);  // the window has the right image from column 10 (6 + 4)
+  cv::Mat near_6;
+  cv::inRange(full(edge), 6 * kDisparityScale - 4, 6 * kDisparityScale + 4, near_6);
+  EXPECT_GE(cv::countNonZero(near_6), edge.area() * 95 / 100);
+  // No match whose window reaches beyond the right image's left edge: none larger than its column minus the
+  // window's half.
+  for (int y = 0; y < size.height; ++y) {
+    for (int x = 0; x < 40; ++x) {
+      const short d = full.at<short>(y, x);
+      if (d >= 0) {
+        EXPECT_LE(d, (x - options.block_size / 2) * kDisparityScale) << x << "," << y;
+      }
+    }
+  }
+  // A region at the left edge is continued as the full frame is.
+  cv::Mat partial(size, CV_16SC1, cv::Scalar(region_matcher.invalid_value()));
+  const cv::Rect region(0, 10, 50, 80);
+  region_matcher.compute_region(left, right, region, partial);
+  EXPECT_EQ(differing(full, partial, region), 0);
+}
+
 TEST(MatcherRegion, SemiGlobalHasNoRegions) {
   StereoOptions options;
   options.matcher = MatcherKind::kSemiGlobal;

@@ -347,7 +347,7 @@ TEST(GroundTruth, JointsOutsideTheImageAreNotVisible) {
 // After rectifying with the written calibration, SAD block matching (StereoBM 9x9) finds the person's depth.
 TEST(Rectification, StereoMatchingAtTheWaistGivesTheGroundTruthDepth) {
   const stereo::StereoOptions options;  // the report's 9x9 SAD
-  const stereo::Matcher matcher(options);
+  stereo::Matcher matcher(options);
   for (const char* scenario : {"stand-wave", "walk-toward", "walk-away", "walk-left-right"}) {
     SyntheticSource source(small_options(scenario, 0, {320, 240}));
     const core::StereoFrame frame = source.render(20);
