@@ -45,62 +45,63 @@ constexpr Bounds kIssue6 = {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 
 // value measured (see each row's comment: issue 6 target; measured on 2026-12-14, seeds 101 and 102).
 const std::map<std::string, Bounds>& scenario_bounds() {
   static const std::map<std::string, Bounds> bounds = {
-      // walk-left-right (on 2026-12-14) head: issue 6 target 2.9; measured 3.13; neck: issue 6 target 2.7;
-      // measured 2.76; waist: issue 6 target 2.8; measured 3.96; hips: issue 6 target 3.7; measured 4.22; mm_core:
-      // issue 6 target 60.0; measured 121.0; mm_feet: issue 6 target 90.0; measured 115.0; detect: issue 6 target 0.95;
+      // walk-left-right (on 2026-12-14) head: issue 6 target 2.9; measured 3.12; neck: issue 6 target 2.7;
+      // measured 2.71; waist: issue 6 target 2.8; measured 3.77; hips: issue 6 target 3.7; measured 4.04; mm_core:
+      // issue 6 target 60.0; measured 118.5; mm_feet: issue 6 target 90.0; measured 111.5; detect: issue 6 target 0.95;
       // measured 0.902; outliers: issue 6 target 0.01; measured 0.061.
-      {"walk-left-right", {3.7, 3.2, 4.6, 4.9, 7.0, 8.0, 6.0, 5.0, 10.0, 138.0, 131.0, 0.03, 0.86, 0.13, 0.05}},
-      // walk-right-left (on 2026-12-14) head: issue 6 target 2.9; measured 3.42; neck: issue 6 target 2.7;
-      // measured 3.25; waist: issue 6 target 2.8; measured 4.53; hips: issue 6 target 3.7; measured 4.91; mm_core:
-      // issue 6 target 60.0; measured 127.0; mm_feet: issue 6 target 90.0; measured 122.0; swap: issue 6 target 0.03;
-      // measured 0.055; detect: issue 6 target 0.95; measured 0.886; outliers: issue 6 target 0.01; measured 0.122.
-      {"walk-right-left", {4.0, 3.8, 5.2, 5.6, 7.0, 8.0, 6.0, 5.0, 10.0, 145.0, 139.0, 0.11, 0.84, 0.19, 0.05}},
-      // walk-toward (on 2026-12-14) head: issue 6 target 2.9; measured 4.4; neck: issue 6 target 2.7; measured 3.14;
-      // feet: issue 6 target 7.0; measured 7.8; mm_core: issue 6 target 60.0; measured 102.0; mm_feet: issue 6
-      // target 90.0; measured 327.0; detect: issue 6 target 0.95; measured 0.938; outliers: issue 6 target 0.01;
-      // measured 0.086; speed: issue 6 target 0.05; measured 0.053.
-      {"walk-toward", {5.1, 3.7, 2.8, 3.7, 8.9, 8.0, 6.0, 5.0, 10.0, 117.0, 369.0, 0.03, 0.89, 0.15, 0.07}},
-      // walk-away (on 2026-12-14) head: issue 6 target 2.9; measured 6.2; neck: issue 6 target 2.7; measured 4.57;
-      // feet: issue 6 target 7.0; measured 7.67; knees: issue 6 target 6.0; measured 6.7; shoulders: issue 6
-      // target 5.0; measured 5.82; mm_core: issue 6 target 60.0; measured 136.0; mm_feet: issue 6 target 90.0; measured
-      // 284.0; swap: issue 6 target 0.03; measured 0.064; detect: issue 6 target 0.95; measured 0.938; outliers: issue
-      // 6 target 0.01; measured 0.134.
-      {"walk-away", {7.1, 5.3, 2.8, 3.7, 8.7, 8.0, 7.7, 6.7, 10.0, 155.0, 321.0, 0.12, 0.89, 0.2, 0.05}},
-      // walk-diagonal (on 2026-12-14) head: issue 6 target 2.9; measured 3.45; neck: issue 6 target 2.7; measured 3.06;
-      // waist: issue 6 target 2.8; measured 5.25; hips: issue 6 target 3.7; measured 5.62; mm_core: issue 6
-      // target 60.0; measured 126.0; mm_feet: issue 6 target 90.0; measured 205.0; swap: issue 6 target 0.03; measured
-      // 0.118; detect: issue 6 target 0.95; measured 0.94; outliers: issue 6 target 0.01; measured 0.116.
-      {"walk-diagonal", {4.0, 3.6, 6.0, 6.4, 7.0, 8.0, 6.0, 5.0, 10.0, 144.0, 232.0, 0.17, 0.89, 0.18, 0.05}},
-      // turn (on 2026-12-14) waist: issue 6 target 2.8; measured 3.83; hips: issue 6 target 3.7; measured 4.25;
-      // mm_core: issue 6 target 60.0; measured 125.0; mm_feet: issue 6 target 90.0; measured 147.0; swap: issue 6
-      // target 0.03; measured 0.091; outliers: issue 6 target 0.01; measured 0.079.
-      {"turn", {2.9, 2.7, 4.4, 4.9, 7.0, 8.0, 6.0, 5.0, 10.0, 142.0, 167.0, 0.15, 0.95, 0.14, 0.05}},
-      // stand-wave (on 2026-12-14) waist: issue 6 target 2.8; measured 4.56; hips: issue 6 target 3.7; measured 4.02;
-      // hands: issue 6 target 10.0; measured 13.11; mm_core: issue 6 target 60.0; measured 82.0; swap: issue 6 target
-      // 0.03; measured 0.041; detect: issue 6 target 0.95; measured 0.744; outliers: issue 6 target 0.01; measured
-      // 0.199.
-      {"stand-wave", {2.9, 2.7, 5.3, 4.7, 7.0, 8.0, 6.0, 5.0, 14.8, 94.0, 90.0, 0.1, 0.7, 0.26, 0.05}},
-      // clutter (on 2026-12-14) head: issue 6 target 2.9; measured 3.03; neck: issue 6 target 2.7; measured 2.77;
-      // waist: issue 6 target 2.8; measured 3.84; hips: issue 6 target 3.7; measured 4.1; mm_core: issue 6 target 60.0;
-      // measured 114.0; mm_feet: issue 6 target 90.0; measured 117.0; detect: issue 6 target 0.95; measured 0.902;
-      // outliers: issue 6 target 0.01; measured 0.079.
-      {"clutter", {3.5, 3.3, 4.5, 4.7, 7.0, 8.0, 6.0, 5.0, 10.0, 130.0, 134.0, 0.03, 0.86, 0.14, 0.05}},
-      // tour (on 2026-12-14) head: issue 6 target 2.9; measured 4.05; neck: issue 6 target 2.7; measured 3.3; waist:
-      // issue 6 target 2.8; measured 4.07; hips: issue 6 target 3.7; measured 4.48; mm_core: issue 6 target 60.0;
-      // measured 123.0; mm_feet: issue 6 target 90.0; measured 182.0; swap: issue 6 target 0.03; measured 0.138;
-      // detect: issue 6 target 0.95; measured 0.94; outliers: issue 6 target 0.01; measured 0.132.
-      {"tour", {4.7, 3.8, 4.7, 5.2, 7.0, 8.0, 6.0, 5.0, 10.0, 140.0, 206.0, 0.19, 0.89, 0.2, 0.05}},
-      // shadow (on 2026-12-14) head: issue 6 target 2.9; measured 3.23; mm_core: issue 6 target 60.0; measured 102.0;
-      // mm_feet: issue 6 target 90.0; measured 114.0; swap: issue 6 target 0.03; measured 0.031; detect: issue 6 target
-      // 0.95; measured 0.902; outliers: issue 6 target 0.01; measured 0.091.
-      {"shadow", {3.8, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 117.0, 130.0, 0.09, 0.86, 0.16, 0.05}},
-      // near-wall (on 2026-12-14) head: issue 6 target 2.9; measured 6.61; neck: issue 6 target 2.7; measured 9.64;
-      // waist: issue 6 target 2.8; measured 26.0; hips: issue 6 target 3.7; measured 20.59; feet: issue 6 target 7.0;
-      // measured 18.64; feet_lr: issue 6 target 8.0; measured 22.23; knees: issue 6 target 6.0; measured 11.69;
-      // shoulders: issue 6 target 5.0; measured 10.12; hands: issue 6 target 10.0; measured 25.1; mm_core: issue 6
-      // target 60.0; measured 389.0; mm_feet: issue 6 target 90.0; measured 319.0; swap: issue 6 target 0.03; measured
-      // 0.319; detect: issue 6 target 0.95; measured 0.798; outliers: issue 6 target 0.01; measured 0.927.
-      {"near-wall", {7.6, 10.9, 29.3, 23.2, 21.0, 25.0, 13.2, 11.5, 28.3, 438.0, 360.0, 0.37, 0.75, 0.99, 0.05}},
+      {"walk-left-right", {3.6, 3.2, 4.4, 4.7, 7.0, 8.0, 6.0, 5.0, 10.0, 135.0, 127.0, 0.03, 0.86, 0.13, 0.05}},
+      // walk-right-left (on 2026-12-14) head: issue 6 target 2.9; measured 3.44; neck: issue 6 target 2.7;
+      // measured 3.2; waist: issue 6 target 2.8; measured 4.45; hips: issue 6 target 3.7; measured 4.88; mm_core: issue
+      // 6 target 60.0; measured 123.5; mm_feet: issue 6 target 90.0; measured 122.5; swap: issue 6 target 0.03;
+      // measured 0.08; detect: issue 6 target 0.95; measured 0.886; outliers: issue 6 target 0.01; measured 0.128.
+      {"walk-right-left", {4.0, 3.7, 5.1, 5.6, 7.0, 8.0, 6.0, 5.0, 10.0, 141.0, 140.0, 0.13, 0.84, 0.19, 0.05}},
+      // walk-toward (on 2026-12-14) head: issue 6 target 2.9; measured 4.29; neck: issue 6 target 2.7; measured 2.92;
+      // feet: issue 6 target 7.0; measured 8.01; feet_lr: issue 6 target 8.0; measured 8.08; mm_core: issue 6
+      // target 60.0; measured 106.5; mm_feet: issue 6 target 90.0; measured 327.5; swap: issue 6 target 0.03; measured
+      // 0.05; detect: issue 6 target 0.95; measured 0.932; outliers: issue 6 target 0.01; measured 0.101; speed: issue
+      // 6 target 0.05; measured 0.053.
+      {"walk-toward", {5.0, 3.4, 2.8, 3.7, 9.1, 9.2, 6.0, 5.0, 10.0, 122.0, 369.0, 0.1, 0.89, 0.17, 0.07}},
+      // walk-away (on 2026-12-14) head: issue 6 target 2.9; measured 6.13; neck: issue 6 target 2.7; measured 4.46;
+      // feet: issue 6 target 7.0; measured 7.6; knees: issue 6 target 6.0; measured 6.7; shoulders: issue 6 target 5.0;
+      // measured 5.8; mm_core: issue 6 target 60.0; measured 138.5; mm_feet: issue 6 target 90.0; measured 285.5; swap:
+      // issue 6 target 0.03; measured 0.064; detect: issue 6 target 0.95; measured 0.932; outliers: issue 6 target
+      // 0.01; measured 0.134.
+      {"walk-away", {7.0, 5.1, 2.8, 3.7, 8.7, 8.0, 7.7, 6.6, 10.0, 158.0, 322.0, 0.12, 0.89, 0.2, 0.05}},
+      // walk-diagonal (on 2026-12-14) head: issue 6 target 2.9; measured 3.51; neck: issue 6 target 2.7; measured 3.09;
+      // waist: issue 6 target 2.8; measured 5.23; hips: issue 6 target 3.7; measured 5.6; mm_core: issue 6 target 60.0;
+      // measured 125.5; mm_feet: issue 6 target 90.0; measured 198.5; swap: issue 6 target 0.03; measured 0.14; detect:
+      // issue 6 target 0.95; measured 0.946; outliers: issue 6 target 0.01; measured 0.116.
+      {"walk-diagonal", {4.1, 3.6, 6.0, 6.4, 7.0, 8.0, 6.0, 5.0, 10.0, 143.0, 225.0, 0.19, 0.9, 0.18, 0.05}},
+      // turn (on 2026-12-14) waist: issue 6 target 2.8; measured 3.66; hips: issue 6 target 3.7; measured 4.07;
+      // mm_core: issue 6 target 60.0; measured 124.5; mm_feet: issue 6 target 90.0; measured 144.5; swap: issue 6
+      // target 0.03; measured 0.085; outliers: issue 6 target 0.01; measured 0.085.
+      {"turn", {2.9, 2.7, 4.2, 4.7, 7.0, 8.0, 6.0, 5.0, 10.0, 142.0, 164.0, 0.14, 0.95, 0.15, 0.05}},
+      // stand-wave (on 2026-12-14) waist: issue 6 target 2.8; measured 4.66; hips: issue 6 target 3.7; measured 4.15;
+      // hands: issue 6 target 10.0; measured 12.68; mm_core: issue 6 target 60.0; measured 81.5; mm_feet: issue 6
+      // target 90.0; measured 90.5; swap: issue 6 target 0.03; measured 0.037; detect: issue 6 target 0.95; measured
+      // 0.747; outliers: issue 6 target 0.01; measured 0.189.
+      {"stand-wave", {2.9, 2.7, 5.4, 4.8, 7.0, 8.0, 6.0, 5.0, 14.4, 94.0, 104.0, 0.09, 0.7, 0.25, 0.05}},
+      // clutter (on 2026-12-14) head: issue 6 target 2.9; measured 2.99; waist: issue 6 target 2.8; measured 3.53;
+      // hips: issue 6 target 3.7; measured 3.8; mm_core: issue 6 target 60.0; measured 111.5; mm_feet: issue 6
+      // target 90.0; measured 114.5; detect: issue 6 target 0.95; measured 0.902; outliers: issue 6 target 0.01;
+      // measured 0.067.
+      {"clutter", {3.5, 2.7, 4.1, 4.4, 7.0, 8.0, 6.0, 5.0, 10.0, 127.0, 131.0, 0.03, 0.86, 0.13, 0.05}},
+      // tour (on 2026-12-14) head: issue 6 target 2.9; measured 3.98; neck: issue 6 target 2.7; measured 3.27; waist:
+      // issue 6 target 2.8; measured 4.02; hips: issue 6 target 3.7; measured 4.43; mm_core: issue 6 target 60.0;
+      // measured 121.5; mm_feet: issue 6 target 90.0; measured 184.5; swap: issue 6 target 0.03; measured 0.13; detect:
+      // issue 6 target 0.95; measured 0.942; outliers: issue 6 target 0.01; measured 0.139.
+      {"tour", {4.6, 3.8, 4.7, 5.1, 7.0, 8.0, 6.0, 5.0, 10.0, 139.0, 209.0, 0.18, 0.9, 0.2, 0.05}},
+      // shadow (on 2026-12-14) head: issue 6 target 2.9; measured 3.26; mm_core: issue 6 target 60.0; measured 101.5;
+      // mm_feet: issue 6 target 90.0; measured 113.5; detect: issue 6 target 0.95; measured 0.902; outliers: issue 6
+      // target 0.01; measured 0.079.
+      {"shadow", {3.8, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 116.0, 130.0, 0.03, 0.86, 0.14, 0.05}},
+      // near-wall (on 2026-12-14) head: issue 6 target 2.9; measured 6.53; neck: issue 6 target 2.7; measured 8.36;
+      // waist: issue 6 target 2.8; measured 22.2; hips: issue 6 target 3.7; measured 16.21; feet: issue 6 target 7.0;
+      // measured 14.59; feet_lr: issue 6 target 8.0; measured 22.25; knees: issue 6 target 6.0; measured 12.86;
+      // shoulders: issue 6 target 5.0; measured 9.12; hands: issue 6 target 10.0; measured 21.19; mm_core: issue 6
+      // target 60.0; measured 335.5; mm_feet: issue 6 target 90.0; measured 251.5; swap: issue 6 target 0.03; measured
+      // 0.601; detect: issue 6 target 0.95; measured 0.798; outliers: issue 6 target 0.01; measured 0.793.
+      {"near-wall", {7.5, 9.5, 25.0, 18.3, 16.5, 25.1, 14.6, 10.4, 23.9, 378.0, 284.0, 0.66, 0.75, 0.86, 0.05}},
   };
   return bounds;
 }

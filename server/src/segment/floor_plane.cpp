@@ -23,7 +23,10 @@ constexpr double kMadToSigma = 1.4826;
 constexpr double kMinInlierRatio = 0.35;
 constexpr double kMinSlope = 0.005;  // d grows downward on a floor below the camera (b > 0); walls have b ~ 0
 constexpr double kMinCameraHeightM = 0.2, kMaxCameraHeightM = 10.0;
-constexpr double kSmoothing = 0.5;  // weight of a new fit against the previous model
+// Weight of a new fit against the model: the camera does not move, and one fit's floor scatters by 0.06-0.15
+// px at the image's centre bottom from refit to refit (its standard deviation on four synthetic recordings), so
+// the first fits are averaged (1/n) down to this weight. 0.5 had let each fit move the floor removal's edge.
+constexpr double kSmoothing = 0.2;
 constexpr std::uint64_t kRansacSeed = 0x5eed5eedULL;
 
 // Plane d = a u + b v + c through three samples; false when they are (nearly) collinear in (u, v).
@@ -71,6 +74,7 @@ cv::Rect FloorPlane::sample_region(cv::Size image) {
 void FloorPlane::reset() {
   valid_ = false;
   frames_since_fit_ = 0;
+  fits_ = 0;
 }
 
 int FloorPlane::sample_bands(cv::Size image, int refresh_frames) {
@@ -114,9 +118,11 @@ bool FloorPlane::update(const cv::Mat& disparity16, const stereo::RectifiedGeome
   double noise_px = 0;
   if (!fit(disparity16, plane, noise_px)) return valid_;  // keep the previous model, if any
   if (valid_) {
-    plane = (1.0 - kSmoothing) * cv::Vec3d(a_, b_, c_) + kSmoothing * plane;
-    noise_px = (1.0 - kSmoothing) * noise_px_ + kSmoothing * noise_px;
+    const double w = std::max(kSmoothing, 1.0 / (fits_ + 1));
+    plane = (1.0 - w) * cv::Vec3d(a_, b_, c_) + w * plane;
+    noise_px = (1.0 - w) * noise_px_ + w * noise_px;
   }
+  ++fits_;
   set_plane(plane, noise_px, geometry);
   return valid_;
 }

@@ -59,6 +59,7 @@ class FloorPlane {
 
   bool valid_ = false;
   int frames_since_fit_ = 0;
+  int fits_ = 0;
   double a_ = 0, b_ = 0, c_ = 0;
   double camera_height_m_ = 0;
   double noise_px_ = 0;

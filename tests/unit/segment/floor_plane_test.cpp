@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
+
 #include "unit/segment/test_geometry.h"
 
 namespace smc::segment {
@@ -105,6 +107,33 @@ TEST(FloorPlane, KeepsItsModelBetweenRefreshes) {
   EXPECT_DOUBLE_EQ(floor.disparity_at(50, 220), before);
   floor.reset();
   EXPECT_FALSE(floor.valid());
+}
+
+// floor_scene with the whole floor raised by offset_px of disparity.
+cv::Mat offset_floor_scene(const stereo::RectifiedGeometry& g, double offset_px) {
+  cv::Mat d = floor_scene(g, 0.0);
+  cv::Mat floor_rows = d.rowRange(static_cast<int>(g.cy) + 1, d.rows);
+  cv::Mat raised = floor_rows > test::to_fixed(3.0);
+  cv::add(floor_rows, cv::Scalar(test::to_fixed(offset_px)), floor_rows, raised);
+  return d;
+}
+
+TEST(FloorPlane, AveragesItsFitsSinceTheFloorDoesNotMove) {
+  const stereo::RectifiedGeometry g = test::make_geometry();
+  const double truth = g.baseline_m * (210 - g.cy) / kCameraHeightM;
+  FloorPlane floor;
+  // Refits that scatter by +-0.3 px about the floor (SAD on a textured floor does, from refit to refit): the
+  // model is their mean at first, then follows each new one by a fifth, not half (+-0.1 px).
+  for (int refit = 0; refit < 30; ++refit) {
+    ASSERT_TRUE(floor.update(offset_floor_scene(g, refit % 2 == 0 ? 0.3 : -0.3), g, cv::Rect(), 1));
+    const double error_px = std::abs(floor.disparity_at(160, 210) - truth);
+    if (refit == 1) {
+      EXPECT_LT(error_px, 0.02);
+    }
+    if (refit >= 10) {
+      EXPECT_LT(error_px, 0.05) << refit;
+    }
+  }
 }
 
 TEST(FloorPlane, ARefitAtLargerSizesReadsOneBandPerFrame) {
