@@ -57,8 +57,7 @@ void Matcher::compute(const cv::Mat& left, const cv::Mat& right, cv::Mat& dispar
 }
 
 int Matcher::left_padding_px() const {
-  const int max_disparity = std::max(0, options_.min_disparity + options_.num_disparities - 1);
-  return max_disparity + options_.block_size / 2 + kPrefilterSize / 2 + 1;
+  return largest_disparity_px(options_) + options_.block_size / 2 + kPrefilterSize / 2 + 1;
 }
 
 void Matcher::match_padded(int slot, const cv::Mat& left, const cv::Mat& right, cv::Mat& disparity16) {
@@ -80,7 +79,7 @@ void Matcher::drop_matches_beyond_right_edge(cv::Mat& disparity16) const {
   // the right image (measured: floor pixels there kept a detached blob in shadow seed 101's silhouette).
   const short invalid = invalid_value();
   const int reach = options_.block_size / 2;
-  const int columns = std::min(disparity16.cols, options_.min_disparity + options_.num_disparities + reach);
+  const int columns = std::min(disparity16.cols, largest_disparity_px(options_) + 1 + reach);
   for (int y = 0; y < disparity16.rows; ++y) {
     short* row = disparity16.ptr<short>(y);
     for (int x = 0; x < columns; ++x) {
@@ -94,7 +93,7 @@ cv::Rect Matcher::crop_for(const cv::Rect& region, cv::Size image) const {
   // reads prefilter/2 further; StereoBM marks the first (max disparity - 1) + block/2 columns, and block/2 rows
   // at the top and bottom, of its input as invalid.
   const int reach = options_.block_size / 2 + kPrefilterSize / 2 + 1;
-  const int max_disparity = std::max(0, options_.min_disparity + options_.num_disparities - 1);
+  const int max_disparity = largest_disparity_px(options_);
   const int margin = reach + kSpeckleMarginPx;
   int x0 = region.x - margin - max_disparity, x1 = region.x + region.width + margin;
   int y0 = region.y - margin, y1 = region.y + region.height + margin;

@@ -53,10 +53,14 @@ MatcherKind matcher_kind_from_string(const std::string& text) {
   throw core::InputError("stereo.matcher must be \"bm\" or \"sgbm\", got \"" + text + "\"");
 }
 
+int largest_disparity_px(const StereoOptions& options) {
+  return std::max(0, options.min_disparity + options.num_disparities - 1);
+}
+
 cv::Rect matchable_area(const cv::Size& image_size, const StereoOptions& options, double surface_disparity_px) {
   const int half = options.block_size / 2;
-  const double max_disparity = std::max(0, options.min_disparity + options.num_disparities - 1);
-  const int left = static_cast<int>(std::ceil(std::clamp(surface_disparity_px, 0.0, max_disparity))) + half;
+  const double largest = largest_disparity_px(options);
+  const int left = static_cast<int>(std::ceil(std::clamp(surface_disparity_px, 0.0, largest))) + half;
   return cv::Rect(left, half, image_size.width - half - left, image_size.height - 2 * half) &
          cv::Rect(0, 0, image_size.width, image_size.height);
 }

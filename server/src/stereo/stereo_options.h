@@ -53,6 +53,9 @@ struct StereoOptions {
 // options with num_disparities raised to cover nearest_depth_m for a rig of focal_px * baseline_m (pixel metres).
 StereoOptions with_depth_range(const StereoOptions& options, double focal_baseline_px_m);
 
+// The largest disparity the matcher searches, pixels (min_disparity + num_disparities - 1, at least 0).
+int largest_disparity_px(const StereoOptions& options);
+
 // The part of a left image of this size where the matcher can give a surface at this disparity (pixels) its
 // disparity: left of it the surface's correlation window in the right image reaches beyond that image's left
 // edge (stereo/matcher.h drops such matches), and the window needs its half size at every edge (at 320x240
