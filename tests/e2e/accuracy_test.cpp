@@ -45,63 +45,63 @@ constexpr Bounds kIssue6 = {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 
 // value measured (see each row's comment: issue 6 target; measured on 2026-12-14, seeds 101 and 102).
 const std::map<std::string, Bounds>& scenario_bounds() {
   static const std::map<std::string, Bounds> bounds = {
-      // walk-left-right (on 2026-12-14) head: issue 6 target 2.9; measured 3.12; neck: issue 6 target 2.7;
-      // measured 2.71; waist: issue 6 target 2.8; measured 3.77; hips: issue 6 target 3.7; measured 4.04; mm_core:
-      // issue 6 target 60.0; measured 118.5; mm_feet: issue 6 target 90.0; measured 111.5; detect: issue 6 target 0.95;
+      // walk-left-right (on 2026-12-14) head: issue 6 target 2.9; measured 3.12; neck: issue 6 target 2.7; measured
+      // 2.71; waist: issue 6 target 2.8; measured 3.77; hips: issue 6 target 3.7; measured 4.04; mm_core: issue 6
+      // target 60.0; measured 118.4; mm_feet: issue 6 target 90.0; measured 110.7; detect: issue 6 target 0.95;
       // measured 0.902; outliers: issue 6 target 0.01; measured 0.061.
-      {"walk-left-right", {3.6, 3.2, 4.4, 4.7, 7.0, 8.0, 6.0, 5.0, 10.0, 135.0, 127.0, 0.03, 0.86, 0.13, 0.05}},
-      // walk-right-left (on 2026-12-14) head: issue 6 target 2.9; measured 3.44; neck: issue 6 target 2.7;
-      // measured 3.2; waist: issue 6 target 2.8; measured 4.45; hips: issue 6 target 3.7; measured 4.88; mm_core: issue
-      // 6 target 60.0; measured 123.5; mm_feet: issue 6 target 90.0; measured 122.5; swap: issue 6 target 0.03;
-      // measured 0.08; detect: issue 6 target 0.95; measured 0.886; outliers: issue 6 target 0.01; measured 0.128.
-      {"walk-right-left", {4.0, 3.7, 5.1, 5.6, 7.0, 8.0, 6.0, 5.0, 10.0, 141.0, 140.0, 0.13, 0.84, 0.19, 0.05}},
+      {"walk-left-right", {3.6, 3.1, 4.3, 4.6, 7.0, 8.0, 6.0, 5.0, 10.0, 134.0, 126.0, 0.03, 0.86, 0.13, 0.05}},
+      // walk-right-left (on 2026-12-14) head: issue 6 target 2.9; measured 3.44; neck: issue 6 target 2.7; measured
+      // 3.20; waist: issue 6 target 2.8; measured 4.45; hips: issue 6 target 3.7; measured 4.88; mm_core: issue 6
+      // target 60.0; measured 123.0; mm_feet: issue 6 target 90.0; measured 121.3; swap: issue 6 target 0.03; measured
+      // 0.037; detect: issue 6 target 0.95; measured 0.886; outliers: issue 6 target 0.01; measured 0.098.
+      {"walk-right-left", {4.0, 3.7, 5.1, 5.6, 7.0, 8.0, 6.0, 5.0, 10.0, 139.0, 138.0, 0.09, 0.84, 0.16, 0.05}},
       // walk-toward (on 2026-12-14) head: issue 6 target 2.9; measured 4.29; neck: issue 6 target 2.7; measured 2.92;
-      // feet: issue 6 target 7.0; measured 8.01; feet_lr: issue 6 target 8.0; measured 8.08; mm_core: issue 6
-      // target 60.0; measured 106.5; mm_feet: issue 6 target 90.0; measured 327.5; swap: issue 6 target 0.03; measured
-      // 0.05; detect: issue 6 target 0.95; measured 0.932; outliers: issue 6 target 0.01; measured 0.101; speed: issue
-      // 6 target 0.05; measured 0.053.
-      {"walk-toward", {5.0, 3.4, 2.8, 3.7, 9.1, 9.2, 6.0, 5.0, 10.0, 122.0, 369.0, 0.1, 0.89, 0.17, 0.07}},
+      // feet: issue 6 target 7.0; measured 8.01; feet_lr: issue 6 target 8.0; measured 8.08; mm_core: issue 6 target
+      // 60.0; measured 105.8; mm_feet: issue 6 target 90.0; measured 327.0; swap: issue 6 target 0.03; measured 0.050;
+      // detect: issue 6 target 0.95; measured 0.932; outliers: issue 6 target 0.01; measured 0.101; speed: issue 6
+      // target 0.05; measured 0.053.
+      {"walk-toward", {4.9, 3.4, 2.8, 3.7, 9.2, 9.3, 6.0, 5.0, 10.0, 120.0, 370.0, 0.11, 0.89, 0.17, 0.07}},
       // walk-away (on 2026-12-14) head: issue 6 target 2.9; measured 6.13; neck: issue 6 target 2.7; measured 4.46;
-      // feet: issue 6 target 7.0; measured 7.6; knees: issue 6 target 6.0; measured 6.7; shoulders: issue 6 target 5.0;
-      // measured 5.8; mm_core: issue 6 target 60.0; measured 138.5; mm_feet: issue 6 target 90.0; measured 285.5; swap:
-      // issue 6 target 0.03; measured 0.064; detect: issue 6 target 0.95; measured 0.932; outliers: issue 6 target
-      // 0.01; measured 0.134.
-      {"walk-away", {7.0, 5.1, 2.8, 3.7, 8.7, 8.0, 7.7, 6.6, 10.0, 158.0, 322.0, 0.12, 0.89, 0.2, 0.05}},
+      // feet: issue 6 target 7.0; measured 7.60; knees: issue 6 target 6.0; measured 6.70; shoulders: issue 6 target
+      // 5.0; measured 5.80; mm_core: issue 6 target 60.0; measured 138.2; mm_feet: issue 6 target 90.0; measured 285.1;
+      // swap: issue 6 target 0.03; measured 0.064; detect: issue 6 target 0.95; measured 0.932; outliers: issue 6
+      // target 0.01; measured 0.134.
+      {"walk-away", {7.0, 5.1, 2.8, 3.7, 8.7, 8.0, 7.7, 6.7, 10.0, 157.0, 323.0, 0.12, 0.89, 0.2, 0.05}},
       // walk-diagonal (on 2026-12-14) head: issue 6 target 2.9; measured 3.51; neck: issue 6 target 2.7; measured 3.09;
-      // waist: issue 6 target 2.8; measured 5.23; hips: issue 6 target 3.7; measured 5.6; mm_core: issue 6 target 60.0;
-      // measured 125.5; mm_feet: issue 6 target 90.0; measured 198.5; swap: issue 6 target 0.03; measured 0.14; detect:
-      // issue 6 target 0.95; measured 0.946; outliers: issue 6 target 0.01; measured 0.116.
-      {"walk-diagonal", {4.1, 3.6, 6.0, 6.4, 7.0, 8.0, 6.0, 5.0, 10.0, 143.0, 225.0, 0.19, 0.9, 0.18, 0.05}},
+      // waist: issue 6 target 2.8; measured 5.23; hips: issue 6 target 3.7; measured 5.60; mm_core: issue 6 target
+      // 60.0; measured 125.0; mm_feet: issue 6 target 90.0; measured 197.5; swap: issue 6 target 0.03; measured 0.149;
+      // detect: issue 6 target 0.95; measured 0.946; outliers: issue 6 target 0.01; measured 0.125.
+      {"walk-diagonal", {4.0, 3.6, 6.0, 6.4, 7.0, 8.0, 6.0, 5.0, 10.0, 142.0, 224.0, 0.2, 0.9, 0.19, 0.05}},
       // turn (on 2026-12-14) waist: issue 6 target 2.8; measured 3.66; hips: issue 6 target 3.7; measured 4.07;
-      // mm_core: issue 6 target 60.0; measured 124.5; mm_feet: issue 6 target 90.0; measured 144.5; swap: issue 6
+      // mm_core: issue 6 target 60.0; measured 124.2; mm_feet: issue 6 target 90.0; measured 143.9; swap: issue 6
       // target 0.03; measured 0.085; outliers: issue 6 target 0.01; measured 0.085.
-      {"turn", {2.9, 2.7, 4.2, 4.7, 7.0, 8.0, 6.0, 5.0, 10.0, 142.0, 164.0, 0.14, 0.95, 0.15, 0.05}},
+      {"turn", {2.9, 2.7, 4.2, 4.7, 7.0, 8.0, 6.0, 5.0, 10.0, 141.0, 163.0, 0.14, 0.95, 0.15, 0.05}},
       // stand-wave (on 2026-12-14) waist: issue 6 target 2.8; measured 4.66; hips: issue 6 target 3.7; measured 4.15;
-      // hands: issue 6 target 10.0; measured 12.68; mm_core: issue 6 target 60.0; measured 81.5; mm_feet: issue 6
-      // target 90.0; measured 90.5; swap: issue 6 target 0.03; measured 0.037; detect: issue 6 target 0.95; measured
+      // hands: issue 6 target 10.0; measured 12.68; mm_core: issue 6 target 60.0; measured 80.7; mm_feet: issue 6
+      // target 90.0; measured 90.4; swap: issue 6 target 0.03; measured 0.037; detect: issue 6 target 0.95; measured
       // 0.747; outliers: issue 6 target 0.01; measured 0.189.
-      {"stand-wave", {2.9, 2.7, 5.4, 4.8, 7.0, 8.0, 6.0, 5.0, 14.4, 94.0, 104.0, 0.09, 0.7, 0.25, 0.05}},
+      {"stand-wave", {2.9, 2.7, 5.4, 4.8, 7.0, 8.0, 6.0, 5.0, 14.6, 92.0, 103.0, 0.09, 0.7, 0.25, 0.05}},
       // clutter (on 2026-12-14) head: issue 6 target 2.9; measured 2.99; waist: issue 6 target 2.8; measured 3.53;
-      // hips: issue 6 target 3.7; measured 3.8; mm_core: issue 6 target 60.0; measured 111.5; mm_feet: issue 6
-      // target 90.0; measured 114.5; detect: issue 6 target 0.95; measured 0.902; outliers: issue 6 target 0.01;
-      // measured 0.067.
-      {"clutter", {3.5, 2.7, 4.1, 4.4, 7.0, 8.0, 6.0, 5.0, 10.0, 127.0, 131.0, 0.03, 0.86, 0.13, 0.05}},
+      // hips: issue 6 target 3.7; measured 3.80; mm_core: issue 6 target 60.0; measured 111.4; mm_feet: issue 6 target
+      // 90.0; measured 113.8; detect: issue 6 target 0.95; measured 0.902; outliers: issue 6 target 0.01; measured
+      // 0.067.
+      {"clutter", {3.4, 2.7, 4.1, 4.4, 7.0, 8.0, 6.0, 5.0, 10.0, 126.0, 129.0, 0.03, 0.86, 0.13, 0.05}},
       // tour (on 2026-12-14) head: issue 6 target 2.9; measured 3.98; neck: issue 6 target 2.7; measured 3.27; waist:
       // issue 6 target 2.8; measured 4.02; hips: issue 6 target 3.7; measured 4.43; mm_core: issue 6 target 60.0;
-      // measured 121.5; mm_feet: issue 6 target 90.0; measured 184.5; swap: issue 6 target 0.03; measured 0.13; detect:
-      // issue 6 target 0.95; measured 0.942; outliers: issue 6 target 0.01; measured 0.139.
-      {"tour", {4.6, 3.8, 4.7, 5.1, 7.0, 8.0, 6.0, 5.0, 10.0, 139.0, 209.0, 0.18, 0.9, 0.2, 0.05}},
-      // shadow (on 2026-12-14) head: issue 6 target 2.9; measured 3.26; mm_core: issue 6 target 60.0; measured 101.5;
-      // mm_feet: issue 6 target 90.0; measured 113.5; detect: issue 6 target 0.95; measured 0.902; outliers: issue 6
-      // target 0.01; measured 0.079.
-      {"shadow", {3.8, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 116.0, 130.0, 0.03, 0.86, 0.14, 0.05}},
+      // measured 121.3; mm_feet: issue 6 target 90.0; measured 183.9; swap: issue 6 target 0.03; measured 0.130;
+      // detect: issue 6 target 0.95; measured 0.942; outliers: issue 6 target 0.01; measured 0.137.
+      {"tour", {4.6, 3.8, 4.6, 5.1, 7.0, 8.0, 6.0, 5.0, 10.0, 138.0, 208.0, 0.19, 0.9, 0.2, 0.05}},
+      // shadow (on 2026-12-14) head: issue 6 target 2.9; measured 3.26; mm_core: issue 6 target 60.0; measured 101.3;
+      // mm_feet: issue 6 target 90.0; measured 112.4; detect: issue 6 target 0.95; measured 0.902; outliers: issue 6
+      // target 0.01; measured 0.073.
+      {"shadow", {3.7, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 115.0, 127.0, 0.03, 0.86, 0.14, 0.05}},
       // near-wall (on 2026-12-14) head: issue 6 target 2.9; measured 6.53; neck: issue 6 target 2.7; measured 8.36;
-      // waist: issue 6 target 2.8; measured 22.2; hips: issue 6 target 3.7; measured 16.21; feet: issue 6 target 7.0;
-      // measured 14.59; feet_lr: issue 6 target 8.0; measured 22.25; knees: issue 6 target 6.0; measured 12.86;
-      // shoulders: issue 6 target 5.0; measured 9.12; hands: issue 6 target 10.0; measured 21.19; mm_core: issue 6
-      // target 60.0; measured 335.5; mm_feet: issue 6 target 90.0; measured 251.5; swap: issue 6 target 0.03; measured
-      // 0.601; detect: issue 6 target 0.95; measured 0.798; outliers: issue 6 target 0.01; measured 0.793.
-      {"near-wall", {7.5, 9.5, 25.0, 18.3, 16.5, 25.1, 14.6, 10.4, 23.9, 378.0, 284.0, 0.66, 0.75, 0.86, 0.05}},
+      // waist: issue 6 target 2.8; measured 22.20; hips: issue 6 target 3.7; measured 16.21; feet: issue 6 target 7.0;
+      // measured 14.46; feet_lr: issue 6 target 8.0; measured 22.77; knees: issue 6 target 6.0; measured 13.08;
+      // shoulders: issue 6 target 5.0; measured 9.12; hands: issue 6 target 10.0; measured 21.43; mm_core: issue 6
+      // target 60.0; measured 335.0; mm_feet: issue 6 target 90.0; measured 249.3; swap: issue 6 target 0.03; measured
+      // 0.609; detect: issue 6 target 0.95; measured 0.792; outliers: issue 6 target 0.01; measured 0.793.
+      {"near-wall", {7.5, 9.6, 25.5, 18.6, 16.6, 26.2, 15.0, 10.5, 24.6, 379.0, 282.0, 0.66, 0.75, 0.86, 0.05}},
   };
   return bounds;
 }

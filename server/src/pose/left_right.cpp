@@ -25,6 +25,11 @@ constexpr std::size_t kHeadingFrames = 15;
 constexpr double kMinHeadingTravelM = 0.1;
 // The median step needs at least this many steps: of two, one glitch would be the median.
 constexpr std::size_t kMinHeadingSteps = 3;
+// A person's first box this close to the matchable area's left or right edge (a share of that area's width) has
+// just come in: the segmentation trims a few pixels off the silhouette's edges, and a walker covers one or two
+// more between frames. At 2 px instead, walk-right-left's first boxes (ending 6-10 px short of the edge at
+// 320x240) were not taken as entering.
+constexpr double kEntryEdgeShare = 0.03;
 constexpr double kMaxEvidence = 1.2;  // capped, so that a wrong identity is outvoted within a few frames
 // Assumed votes (standing, facing the camera) hold the evidence this low: the first measured vote, when the
 // person starts walking, overrides them (about one weak vote; measured on walk-right-left's first frames).
@@ -121,9 +126,25 @@ SideVote heading_vote(const std::array<cv::Point3d, 2>& candidates_m, const cv::
   return lateral_vote({difference.x, kShinDepthStretch * difference.z}, heading_xz);
 }
 
+bool hands_contradict_their_labels(const std::array<cv::Point3d, 2>& hands_m, const cv::Point2d& heading_xz) {
+  const cv::Point3d difference = hands_m[0] - hands_m[1];
+  const double toward_left_m = -heading_xz.y * difference.x + heading_xz.x * difference.z;
+  return toward_left_m < -kHandDepthSwapM;
+}
+
 void HeadingTracker::observe(const cv::Point3d& com_m) {
   track_.push_back(com_m);
   while (track_.size() > kHeadingFrames) track_.pop_front();
+  if (track_.size() == kHeadingFrames && !heading()) assumed_.reset();
+}
+
+void HeadingTracker::assume_entering(const cv::Rect& person_box, const cv::Rect& matchable) {
+  const double tolerance_px = kEntryEdgeShare * matchable.width;
+  if (person_box.x <= matchable.x + tolerance_px) {
+    assumed_ = cv::Point2d(1.0, 0.0);
+  } else if (person_box.x + person_box.width >= matchable.x + matchable.width - tolerance_px) {
+    assumed_ = cv::Point2d(-1.0, 0.0);
+  }
 }
 
 std::optional<cv::Point2d> HeadingTracker::heading() const {
@@ -135,6 +156,11 @@ std::optional<cv::Point2d> HeadingTracker::heading() const {
   // travel must also hold for the typical frame's step, which a single jump does not change.
   if (robust_travel_m(track_) < kMinHeadingTravelM) return std::nullopt;
   return travel * (1.0 / length);
+}
+
+std::optional<cv::Point2d> HeadingTracker::side_heading() const {
+  const std::optional<cv::Point2d> walked = heading();
+  return walked ? walked : assumed_;
 }
 
 void SideKeeper::reset() {

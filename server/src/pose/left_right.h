@@ -73,17 +73,41 @@ SideVote side_vote(core::Direction direction, double disparity_difference_px, do
 // The depth difference is stretched by kShinDepthStretch first.
 SideVote heading_vote(const std::array<cv::Point3d, 2>& candidates_m, const cv::Point2d& heading_xz);
 
+// The hands' own depths overrule the arm model (pose/limb_finders.h) only when they put its left hand this far
+// to the right of its right hand, across the walking direction: the hands hang about 0.4 m apart, and a hand's
+// depth, read at the silhouette's edge, is noisy (at 0.3 m more frames had a joint over 20 px on the synthetic
+// seeds 201-203 and 301-308, at 0.5 m fewer).
+inline constexpr double kHandDepthSwapM = 0.5;
+
+// Whether the hands labelled (left, right), hands_m in the camera frame, lie the wrong way round along the
+// person's left, (-heading_z, heading_x) on the floor, by more than kHandDepthSwapM.
+bool hands_contradict_their_labels(const std::array<cv::Point3d, 2>& hands_m, const cv::Point2d& heading_xz);
+
 // The heading from the centre of mass over the last frames; none while the person moves less than
 // kMinHeadingTravelM over them (standing), measured both as the chord and as the median step times the steps
 // (at least 3): a single glitched centre moves the chord, not the median step.
+// Until it has measured one, an assumed heading stands in: a person first seen cut by the view's left or right
+// edge is walking in (assume_entering), so for the first frames of the track, before the centre has travelled
+// far enough, the feet are told apart along the heading into the view instead of by a facing-the-camera guess.
+// The assumption ends when the track is full without a measured heading (the person stands at the edge).
 class HeadingTracker {
  public:
   void observe(const cv::Point3d& com_m);
+  // The measured heading, for everything that needs to know where the person walks.
   std::optional<cv::Point2d> heading() const;
-  void reset() { track_.clear(); }
+  // The measured heading, else the assumed one: for the left/right votes only, which otherwise guess.
+  std::optional<cv::Point2d> side_heading() const;
+  bool empty() const { return track_.empty(); }
+  // person_box: the person's first box; matchable: where the matcher gives disparities (stereo::matchable_area).
+  void assume_entering(const cv::Rect& person_box, const cv::Rect& matchable);
+  void reset() {
+    track_.clear();
+    assumed_.reset();
+  }
 
  private:
   std::deque<cv::Point3d> track_;
+  std::optional<cv::Point2d> assumed_;
 };
 
 class SideKeeper {

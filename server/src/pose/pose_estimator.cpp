@@ -12,6 +12,7 @@
 #include "pose/left_right.h"
 #include "pose/limb_finders.h"
 #include "pose/moments.h"
+#include "stereo/stereo_options.h"
 
 namespace smc::pose {
 namespace {
@@ -216,6 +217,19 @@ Pair left_right(const Pair& candidates, const stereo::DepthLookup& depth, core::
   return {candidates[l], candidates[1 - l]};
 }
 
+// The hands as (left, right) of the arm model, swapped where their own depths clearly say otherwise.
+void order_hands_by_depth(std::array<cv::Point2d, 2>& hands, const stereo::DepthLookup& depth,
+                          const cv::Point2d& heading, double height_px) {
+  const int radius_px = std::max(2, static_cast<int>(std::lround(kSideDepthRadiusRatio * height_px)));
+  const std::optional<double> d_left = depth.roi_average(hands[0], radius_px);
+  const std::optional<double> d_right = depth.roi_average(hands[1], radius_px);
+  if (!d_left || !d_right) return;
+  const stereo::RectifiedGeometry& g = depth.geometry();
+  if (hands_contradict_their_labels({g.reproject(hands[0], *d_left), g.reproject(hands[1], *d_right)}, heading)) {
+    std::swap(hands[0], hands[1]);
+  }
+}
+
 // Moves a point of the camera frame away from the camera along its ray.
 cv::Point3d pushed_back(const cv::Point3d& p, double offset_m) {
   const double range_m = cv::norm(p);
@@ -328,17 +342,22 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   }
 
   // The heading for left/right, from the person's track (their centre at their disparity).
-  std::optional<cv::Point2d> heading;
+  std::optional<cv::Point2d> heading, side_heading;
   if (keepers != nullptr && person.disparity_px > 0) {
+    if (keepers->heading.empty()) {
+      keepers->heading.assume_entering(
+          person.bbox, stereo::matchable_area(person.mask.size(), depth.options(), person.disparity_px));
+    }
     keepers->heading.observe(depth.geometry().reproject(person.com_px, person.disparity_px));
     heading = keepers->heading.heading();
+    side_heading = keepers->heading.side_heading();
   }
 
   // Level 4: the feet, left/right from the movement direction.
   if (max_level >= 4 && level == 3) {
     if (const std::optional<Pair> feet = find_feet(body, options_)) {
       const Pair sides = left_right(*feet, depth, direction, body.height_px, body, kFootDepthRaiseRatio,
-                                    keepers == nullptr ? nullptr : &keepers->feet, heading);
+                                    keepers == nullptr ? nullptr : &keepers->feet, side_heading);
       set(Keypoint::kFootLeft, sides[0]);
       set(Keypoint::kFootRight, sides[1]);
       level = 4;
@@ -372,8 +391,10 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
       set(Keypoint::kKneeRight, limbs->knees[1]);
       set(Keypoint::kShoulderLeft, limbs->shoulders[0]);
       set(Keypoint::kShoulderRight, limbs->shoulders[1]);
-      set(Keypoint::kHandLeft, limbs->hands[0]);
-      set(Keypoint::kHandRight, limbs->hands[1]);
+      std::array<cv::Point2d, 2> hands = limbs->hands;
+      if (heading) order_hands_by_depth(hands, depth, *heading, body.height_px);
+      set(Keypoint::kHandLeft, hands[0]);
+      set(Keypoint::kHandRight, hands[1]);
       level = 6;
     }
   }

@@ -44,6 +44,7 @@ class DepthLookup {
   std::optional<double> band_disparity(const cv::Point2d& from, const cv::Point2d& to, double inner_fraction) const;
 
   const RectifiedGeometry& geometry() const { return geometry_; }
+  const StereoOptions& options() const { return options_; }
   const core::DepthLookupStats& stats() const { return stats_; }
   void count_body_depth_fallback() { ++stats_.body_depth; }
   void count_body_part_depth() { ++stats_.body_part; }

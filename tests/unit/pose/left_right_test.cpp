@@ -242,5 +242,69 @@ TEST(HeadingTracker, OneGlitchedCentreIsNoHeading) {
   }
 }
 
+// matchable area of a 320x240 view for a person at disparity 8 (stereo::matchable_area: columns 12-315).
+const cv::Rect kMatchable(12, 4, 304, 232);
+
+TEST(HeadingTracker, APersonFirstSeenAtTheLeftEdgeIsAssumedToWalkIn) {
+  HeadingTracker tracker;
+  tracker.assume_entering(cv::Rect(13, 70, 60, 140), kMatchable);
+  tracker.observe({-1.8, 0.2, 3.5});
+  EXPECT_FALSE(tracker.heading());  // nothing measured yet
+  ASSERT_TRUE(tracker.side_heading());
+  EXPECT_EQ(*tracker.side_heading(), cv::Point2d(1.0, 0.0));
+}
+
+TEST(HeadingTracker, APersonFirstSeenAtTheRightEdgeIsAssumedToWalkLeft) {
+  HeadingTracker tracker;
+  tracker.assume_entering(cv::Rect(240, 70, 68, 140), kMatchable);  // 8 px short of the edge: trimmed
+  tracker.observe({1.8, 0.2, 3.5});
+  ASSERT_TRUE(tracker.side_heading());
+  EXPECT_EQ(*tracker.side_heading(), cv::Point2d(-1.0, 0.0));
+}
+
+TEST(HeadingTracker, APersonFirstSeenInsideTheViewHasNoAssumedHeading) {
+  HeadingTracker tracker;
+  tracker.assume_entering(cv::Rect(130, 70, 60, 140), kMatchable);
+  tracker.observe({0.0, 0.2, 3.5});
+  EXPECT_FALSE(tracker.side_heading());
+}
+
+TEST(HeadingTracker, TheMeasuredHeadingReplacesTheAssumedOne) {
+  // Cut by the left edge, but walking out of the view to -x: once measured, the walk decides.
+  HeadingTracker tracker;
+  tracker.assume_entering(cv::Rect(12, 70, 60, 140), kMatchable);
+  for (int frame = 0; frame < 4; ++frame) tracker.observe({-1.8 - 0.045 * frame, 0.2, 3.5});
+  ASSERT_TRUE(tracker.side_heading());
+  EXPECT_LT(tracker.side_heading()->x, -0.99);
+}
+
+TEST(HeadingTracker, TheAssumptionEndsWhenThePersonStandsAtTheEdge) {
+  HeadingTracker tracker;
+  tracker.assume_entering(cv::Rect(12, 70, 60, 140), kMatchable);
+  int assumed_frames = 0;
+  for (int frame = 0; frame < 30; ++frame) {
+    tracker.observe({-1.8 + 0.004 * (frame % 2), 0.2, 3.5});
+    if (tracker.side_heading()) ++assumed_frames;
+  }
+  EXPECT_GT(assumed_frames, 5);  // held for the first frames of the track
+  EXPECT_FALSE(tracker.side_heading());
+  EXPECT_LT(assumed_frames, 30);
+}
+
+TEST(HandsByDepth, OnlyAClearContradictionSwapsTheArmModelsHands) {
+  // Walking to +x the person's left points away from the camera (+z).
+  const cv::Point2d walking_right(1.0, 0.0);
+  const cv::Point3d near(0.0, 0.5, 3.8), far(0.0, 0.5, 4.4);
+  EXPECT_FALSE(hands_contradict_their_labels({far, near}, walking_right));  // the left hand is the far one
+  EXPECT_TRUE(hands_contradict_their_labels({near, far}, walking_right));   // 0.6 m the wrong way round
+  // 0.3 m the wrong way round is within a hand depth's noise: the arm model stands.
+  EXPECT_FALSE(hands_contradict_their_labels({near, near + cv::Point3d(0.0, 0.0, 0.3)}, walking_right));
+  // Walking toward the camera (-z) the person's left is at larger x.
+  const cv::Point2d walking_toward(0.0, -1.0);
+  const cv::Point3d at_smaller_x(-0.3, 0.5, 4.0), at_larger_x(0.3, 0.5, 4.0);
+  EXPECT_TRUE(hands_contradict_their_labels({at_smaller_x, at_larger_x}, walking_toward));
+  EXPECT_FALSE(hands_contradict_their_labels({at_larger_x, at_smaller_x}, walking_toward));
+}
+
 }  // namespace
 }  // namespace smc::pose
