@@ -76,21 +76,21 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // mm_core: issue 6 target 60.0; measured 124.2; mm_feet: issue 6 target 90.0; measured 143.9; swap: issue 6
       // target 0.03; measured 0.085; outliers: issue 6 target 0.01; measured 0.085.
       {"turn", {2.9, 2.7, 4.2, 4.7, 7.0, 8.0, 6.0, 5.0, 10.0, 141.0, 163.0, 0.14, 0.95, 0.15, 0.05}},
-      // stand-wave (on 2026-12-14) waist: issue 6 target 2.8; measured 4.66; hips: issue 6 target 3.7; measured 4.15;
-      // hands: issue 6 target 10.0; measured 12.68; mm_core: issue 6 target 60.0; measured 80.7; mm_feet: issue 6
-      // target 90.0; measured 90.4; swap: issue 6 target 0.03; measured 0.037; detect: issue 6 target 0.95; measured
-      // 0.747; outliers: issue 6 target 0.01; measured 0.189.
-      {"stand-wave", {2.9, 2.7, 5.4, 4.8, 7.0, 8.0, 6.0, 5.0, 14.6, 92.0, 103.0, 0.09, 0.7, 0.25, 0.05}},
+      // stand-wave (on 2026-12-14) waist: issue 6 target 2.8; measured 4.66; hips: issue 6 target 3.7; measured 4.16;
+      // hands: issue 6 target 10.0; measured 10.62; mm_core: issue 6 target 60.0; measured 80.7; mm_feet: issue 6
+      // target 90.0; measured 90.2; detect: issue 6 target 0.95; measured 0.756; outliers: issue 6 target 0.01;
+      // measured 0.162.
+      {"stand-wave", {2.9, 2.7, 5.4, 4.8, 7.0, 8.0, 6.0, 5.0, 12.2, 92.0, 102.0, 0.03, 0.71, 0.23, 0.05}},
       // clutter (on 2026-12-14) head: issue 6 target 2.9; measured 2.99; waist: issue 6 target 2.8; measured 3.53;
       // hips: issue 6 target 3.7; measured 3.80; mm_core: issue 6 target 60.0; measured 111.4; mm_feet: issue 6 target
       // 90.0; measured 113.8; detect: issue 6 target 0.95; measured 0.902; outliers: issue 6 target 0.01; measured
       // 0.067.
       {"clutter", {3.4, 2.7, 4.1, 4.4, 7.0, 8.0, 6.0, 5.0, 10.0, 126.0, 129.0, 0.03, 0.86, 0.13, 0.05}},
       // tour (on 2026-12-14) head: issue 6 target 2.9; measured 3.98; neck: issue 6 target 2.7; measured 3.27; waist:
-      // issue 6 target 2.8; measured 4.02; hips: issue 6 target 3.7; measured 4.43; mm_core: issue 6 target 60.0;
-      // measured 121.3; mm_feet: issue 6 target 90.0; measured 183.9; swap: issue 6 target 0.03; measured 0.130;
+      // issue 6 target 2.8; measured 4.02; hips: issue 6 target 3.7; measured 4.46; mm_core: issue 6 target 60.0;
+      // measured 121.7; mm_feet: issue 6 target 90.0; measured 184.6; swap: issue 6 target 0.03; measured 0.130;
       // detect: issue 6 target 0.95; measured 0.942; outliers: issue 6 target 0.01; measured 0.137.
-      {"tour", {4.6, 3.8, 4.6, 5.1, 7.0, 8.0, 6.0, 5.0, 10.0, 138.0, 208.0, 0.19, 0.9, 0.2, 0.05}},
+      {"tour", {4.6, 3.8, 4.6, 5.1, 7.0, 8.0, 6.0, 5.0, 10.0, 138.0, 209.0, 0.19, 0.9, 0.2, 0.05}},
       // shadow (on 2026-12-14) head: issue 6 target 2.9; measured 3.26; mm_core: issue 6 target 60.0; measured 101.3;
       // mm_feet: issue 6 target 90.0; measured 112.4; detect: issue 6 target 0.95; measured 0.902; outliers: issue 6
       // target 0.01; measured 0.073.

@@ -353,11 +353,18 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
     side_heading = keepers->heading.side_heading();
   }
 
+  // The side votes take a person the heading tracker does not see walking as standing (facing the camera),
+  // whatever the direction class says: the class, a speed over half a second, takes the centre's shift when a
+  // standing person raises an arm for a walk (stand-wave), and the lateral rule then swaps the hips and feet.
+  const auto vote_direction = [&](const std::optional<cv::Point2d>& walking) {
+    return keepers != nullptr && !walking ? core::Direction::kStationary : direction;
+  };
+
   // Level 4: the feet, left/right from the movement direction.
   if (max_level >= 4 && level == 3) {
     if (const std::optional<Pair> feet = find_feet(body, options_)) {
-      const Pair sides = left_right(*feet, depth, direction, body.height_px, body, kFootDepthRaiseRatio,
-                                    keepers == nullptr ? nullptr : &keepers->feet, side_heading);
+      const Pair sides = left_right(*feet, depth, vote_direction(side_heading), body.height_px, body,
+                                    kFootDepthRaiseRatio, keepers == nullptr ? nullptr : &keepers->feet, side_heading);
       set(Keypoint::kFootLeft, sides[0]);
       set(Keypoint::kFootRight, sides[1]);
       level = 4;
@@ -367,7 +374,7 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   // Level 5: the hips.
   if (max_level >= 5 && level == 4) {
     if (const std::optional<Pair> hips = find_hips(body, options_, direction)) {
-      const Pair sides = left_right(*hips, depth, direction, body.height_px, body, 0.0,
+      const Pair sides = left_right(*hips, depth, vote_direction(heading), body.height_px, body, 0.0,
                                     keepers == nullptr ? nullptr : &keepers->hips, heading);
       set(Keypoint::kHipLeft, sides[0]);
       set(Keypoint::kHipRight, sides[1]);

@@ -359,6 +359,24 @@ TEST_F(PoseFixture, LeftAndRightFollowTheMovementDirection) {
   EXPECT_GT(s[Keypoint::kFootRight].position_m.z, s[Keypoint::kFootLeft].position_m.z);
 }
 
+TEST_F(PoseFixture, ATrackedPersonWhoDoesNotWalkIsLabelledAsFacingTheCamera) {
+  // The direction class says left to right (a standing person's raised arm shifts the centre of mass), but the
+  // person's track does not move: the sides are those of a person facing the camera, not the depth rule's.
+  const test::StickFigure figure;
+  const cv::Mat mask = test::draw_stick_figure(figure);
+  disparity_ = test::constant_disparity(geometry_.image_size, kPersonPx);
+  disparity_(cv::Rect(160, 132, 160, 108)).setTo(test::to_fixed(kPersonPx + 0.5));
+  estimate(mask);  // fills person_ and depth_
+  SideKeepers keepers;
+  const PoseEstimator estimator{PoseOptions{}};
+  for (int frame = 0; frame < 10; ++frame) {
+    const core::Skeleton s = estimator.estimate(person_, *depth_, Direction::kLeftToRight, &keepers);
+    ASSERT_TRUE(s[Keypoint::kFootLeft].found && s[Keypoint::kHipLeft].found);
+    EXPECT_GT(s[Keypoint::kFootLeft].pixel.x, s[Keypoint::kFootRight].pixel.x) << "frame " << frame;
+    EXPECT_GT(s[Keypoint::kHipLeft].pixel.x, s[Keypoint::kHipRight].pixel.x) << "frame " << frame;
+  }
+}
+
 TEST_F(PoseFixture, ThreeDimensionsComeFromTheDisparityWithConfidence) {
   const cv::Mat mask = test::draw_stick_figure();
   PoseOptions options;
