@@ -188,13 +188,18 @@ std::optional<Pair> find_hips(const Body& body, const PoseOptions& options, core
   return hips;
 }
 
+// The ROI radius of the left/right depth comparisons (feet, hips and hands).
+int side_depth_radius_px(double height_px) {
+  return std::max(2, static_cast<int>(std::lround(kSideDepthRadiusRatio * height_px)));
+}
+
 // Orders a pair as (left, right) of the person: this frame's rule as evidence for the keeper when there is one.
 // Depth is compared at the points raised by raise_ratio body heights toward the waist: a foot's own disparity
 // blends into the floor, the shin above it does not.
 Pair left_right(const Pair& candidates, const stereo::DepthLookup& depth, core::Direction direction, double height_px,
                 const Body& body, double raise_ratio, SideKeeper* keeper, const std::optional<cv::Point2d>& heading) {
   bool lateral = core::is_lateral(direction);
-  const int radius_px = std::max(2, static_cast<int>(std::lround(kSideDepthRadiusRatio * height_px)));
+  const int radius_px = side_depth_radius_px(height_px);
   std::array<std::optional<double>, 2> d;
   std::array<cv::Point2d, 2> at;
   for (std::size_t i = 0; i < 2; ++i) {
@@ -220,7 +225,7 @@ Pair left_right(const Pair& candidates, const stereo::DepthLookup& depth, core::
 // The hands as (left, right) of the arm model, swapped where their own depths clearly say otherwise.
 void order_hands_by_depth(std::array<cv::Point2d, 2>& hands, const stereo::DepthLookup& depth,
                           const cv::Point2d& heading, double height_px) {
-  const int radius_px = std::max(2, static_cast<int>(std::lround(kSideDepthRadiusRatio * height_px)));
+  const int radius_px = side_depth_radius_px(height_px);
   const std::optional<double> d_left = depth.roi_average(hands[0], radius_px);
   const std::optional<double> d_right = depth.roi_average(hands[1], radius_px);
   if (!d_left || !d_right) return;

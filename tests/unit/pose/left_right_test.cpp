@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "stereo/stereo_options.h"
 #include "unit/segment/test_geometry.h"
 
 namespace smc::pose {
@@ -242,8 +243,8 @@ TEST(HeadingTracker, OneGlitchedCentreIsNoHeading) {
   }
 }
 
-// matchable area of a 320x240 view for a person at disparity 8 (stereo::matchable_area: columns 12-315).
-const cv::Rect kMatchable(12, 4, 304, 232);
+// The matchable area of a 320x240 view for a person at disparity 8: columns 12-315.
+const cv::Rect kMatchable = stereo::matchable_area(cv::Size(320, 240), stereo::StereoOptions{}, 8.0);
 
 TEST(HeadingTracker, APersonFirstSeenAtTheLeftEdgeIsAssumedToWalkIn) {
   HeadingTracker tracker;
