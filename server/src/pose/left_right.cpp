@@ -138,7 +138,8 @@ bool hands_contradict_their_labels(const std::array<cv::Point3d, 2>& hands_m, co
 void HeadingTracker::observe(const cv::Point3d& com_m) {
   track_.push_back(com_m);
   while (track_.size() > kHeadingFrames) track_.pop_front();
-  if (track_.size() == kHeadingFrames && !heading()) assumed_.reset();
+  // The assumption covers the track's first frames only: by then a walker has a measured heading.
+  if (track_.size() == kHeadingFrames) assumed_.reset();
 }
 
 void HeadingTracker::assume_entering(const cv::Rect& person_box, const cv::Rect& matchable) {

@@ -89,7 +89,8 @@ bool hands_contradict_their_labels(const std::array<cv::Point3d, 2>& hands_m, co
 // Until it has measured one, an assumed heading stands in: a person first seen cut by the view's left or right
 // edge is walking in (assume_entering), so for the first frames of the track, before the centre has travelled
 // far enough, the feet are told apart along the heading into the view instead of by a facing-the-camera guess.
-// The assumption ends when the track is full without a measured heading (the person stands at the edge).
+// The assumption ends when the track is full (kHeadingFrames): a walker has a measured heading by then, a person
+// standing at the edge none, and one who walked in and stops later is standing.
 class HeadingTracker {
  public:
   void observe(const cv::Point3d& com_m);

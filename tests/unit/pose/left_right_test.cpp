@@ -292,6 +292,17 @@ TEST(HeadingTracker, TheAssumptionEndsWhenThePersonStandsAtTheEdge) {
   EXPECT_LT(assumed_frames, 30);
 }
 
+TEST(HeadingTracker, APersonWhoWalkedInAndStopsGetsNoEnteringHeadingBack) {
+  HeadingTracker tracker;
+  tracker.assume_entering(cv::Rect(12, 70, 60, 140), kMatchable);
+  cv::Point3d com(-1.8, 0.2, 3.5);
+  for (int frame = 0; frame < 20; ++frame, com.x += 0.045) tracker.observe(com);  // walks in
+  ASSERT_TRUE(tracker.heading());
+  for (int frame = 0; frame < 30; ++frame) tracker.observe(com);  // stops in the view
+  EXPECT_FALSE(tracker.heading());
+  EXPECT_FALSE(tracker.side_heading());
+}
+
 TEST(HandsByDepth, OnlyAClearContradictionSwapsTheArmModelsHands) {
   // Walking to +x the person's left points away from the camera (+z).
   const cv::Point2d walking_right(1.0, 0.0);
