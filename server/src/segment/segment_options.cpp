@@ -16,6 +16,8 @@ std::vector<std::string> SegmentOptions::validate() const {
   v.in_range("min_person_fraction", min_person_fraction, 0.0, 0.5);
   v.in_range("memory_frames", memory_frames, 0, 100000);
   v.in_range("background_peak_fraction", background_peak_fraction, 0.0, 1.0);
+  v.in_range("still_person_interval_frames", still_person_interval_frames, 1, 100000);
+  v.in_range("still_person_min_score", still_person_min_score, -10.0, 10.0);
   return v.take();
 }
 

@@ -17,6 +17,11 @@ constexpr double kPersonBoxMargin = 0.1;  // of the box height: the person's box
 // The tallest person the window must hold above the motion's lowest row: where only the legs move (the first
 // steps, a person walking away), the window grown around the motion alone stops below the head.
 constexpr double kTallestPersonM = 2.1;
+// A still person's silhouette (a detection's) is between these heights: a child or a crouching adult and a tall
+// one with a raised hand, plus the band's fattening of the outline.
+constexpr double kShortestStillPersonM = 1.0;
+constexpr double kPersonHeightSlackM = 0.4;
+constexpr double kStillPersonUpperShare = 0.6;  // of the detection's core: down to about the knees
 
 cv::Rect grown_box(const cv::Rect& box) {
   const int margin = static_cast<int>(std::lround(kPersonBoxMargin * box.height));
@@ -36,11 +41,13 @@ Segmenter::Segmenter(const SegmentOptions& options, const stereo::StereoOptions&
     : options_(checked(options)),
       stereo_options_(stereo_options),
       geometry_(geometry),
-      filter_(options.close_kernel_px) {}
+      filter_(options.close_kernel_px),
+      detector_(options.still_person_min_score) {}
 
 void Segmenter::reset() {
   floor_.reset();
   memory_ = Memory{};
+  detector_wait_frames_ = 0;
   previous_disparity16_.release();
   result_ = SegmentationResult{};
 }
@@ -56,14 +63,19 @@ std::optional<double> Segmenter::motion_disparity(const cv::Mat& motion, const c
   // The motion mask marks the mover where it was in frame n-1 (eq. 2.8), so its disparity is read from frame
   // n-1. Mostly those pixels are the mover; the others are what it uncovers or, for a limb swinging back and
   // forth, where it was two frames ago: background, always farther. So the upper quartile, not the mean.
+  return nearest_quartile_disparity(previous_disparity16, box, motion);
+}
+
+std::optional<double> Segmenter::nearest_quartile_disparity(const cv::Mat& disparity16, const cv::Rect& box,
+                                                            const cv::Mat& mask) {
   const int max16 = (stereo_options_.min_disparity + stereo_options_.num_disparities) * stereo::kDisparityScale;
   histogram_.assign(static_cast<std::size_t>(max16 + 1), 0);
   int count = 0;
   for (int y = box.y; y < box.y + box.height; ++y) {
-    const unsigned char* m_row = motion.ptr<unsigned char>(y);
-    const short* d_row = previous_disparity16.ptr<short>(y);
+    const unsigned char* m_row = mask.empty() ? nullptr : mask.ptr<unsigned char>(y);
+    const short* d_row = disparity16.ptr<short>(y);
     for (int x = box.x; x < box.x + box.width; ++x) {
-      if (m_row[x] == 0 || d_row[x] <= 0 || d_row[x] > max16) continue;
+      if ((m_row != nullptr && m_row[x] == 0) || d_row[x] <= 0 || d_row[x] > max16) continue;
       ++histogram_[static_cast<std::size_t>(d_row[x])];
       ++count;
     }
@@ -119,6 +131,38 @@ bool Segmenter::memory_seed(Seed& seed) const {
   seed.person_box = grown_box(memory_.bbox);
   seed.from_motion = false;
   return true;
+}
+
+bool Segmenter::still_person_seed(const cv::Mat& left_gray, const cv::Mat& disparity16, Seed& seed) {
+  if (!options_.detect_still_people) return false;
+  if (detector_wait_frames_ > 0) {
+    --detector_wait_frames_;
+    return false;
+  }
+  detector_wait_frames_ = options_.still_person_interval_frames - 1;
+  const std::optional<PersonDetection> detection = detector_.detect(left_gray);
+  if (!detection) return false;
+  const cv::Rect image(0, 0, image_size_.width, image_size_.height);
+  const cv::Rect core = person_core(detection->box) & image;
+  // The rows above the knees: lower down the floor behind the legs (farther) and in front of the feet (nearer)
+  // fill the box. There the nearest quartile is the person, as under the motion mask.
+  const cv::Rect upper(core.x, core.y, core.width, static_cast<int>(std::lround(kStillPersonUpperShare * core.height)));
+  const std::optional<double> disparity_px = nearest_quartile_disparity(disparity16, upper, cv::Mat());
+  if (!disparity_px || !(*disparity_px > 0)) return false;
+  seed.com_px = cv::Point2d(core.x + core.width / 2.0, core.y + core.height / 2.0);
+  seed.disparity_px = *disparity_px;
+  seed.window = grown_window(detection->box & image);
+  seed.person_box = grown_box(detection->box) & image;
+  seed.from_motion = false;
+  seed.from_detector = true;
+  return true;
+}
+
+bool Segmenter::plausible_still_person(const Silhouette& person, const Seed& seed) const {
+  // The detector's false alarms (a door, a coat stand) have a silhouette of the wrong size, or elsewhere.
+  const double height_m = person.bbox.height * person.depth_m / geometry_.focal_px;
+  return seed.person_box.contains(cv::Point(static_cast<int>(person.com_px.x), static_cast<int>(person.com_px.y))) &&
+         height_m >= kShortestStillPersonM && height_m <= kTallestPersonM + kPersonHeightSlackM;
 }
 
 bool Segmenter::segment_from(const Seed& seed, const cv::Mat& motion, const cv::Mat& disparity16, Silhouette& person) {
@@ -209,8 +253,16 @@ const SegmentationResult& Segmenter::segment(const cv::Mat& left_gray, const Dou
     ++memory_.frames_without_motion;
     found = segment_from(seed, motion, disparity16, person);
   } else {
+    // Nobody moves and nobody is remembered (any more): someone may stand still.
     memory_.valid = false;
+    // Only once the difference could show motion: before that a walker is not still, and the detector's box
+    // would seed them where the motion's would not.
+    found = difference.ready() && still_person_seed(left_gray, disparity16, seed) &&
+            segment_from(seed, motion, disparity16, person) && plausible_still_person(person, seed);
+    memory_.frames_without_motion = 0;  // seen by the detector: remembered as long again
   }
+  // While someone is followed the detector waits; once nobody is, it runs at once.
+  if (found && !seed.from_detector) detector_wait_frames_ = 0;
   if (found) {
     memory_.valid = true;
     memory_.com_px = person.com_px;

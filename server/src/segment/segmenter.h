@@ -7,6 +7,8 @@
 // motion mask shows it) as the upper quartile under the mask: what a mover uncovers is always farther.
 // Remembers the last silhouette: a person who stops moving, or of whom only an arm moves, stays segmented
 // whole for memory_frames; a global illumination change (no or whole-frame "motion") is bridged the same way.
+// While nobody moves and nobody is remembered, a people detector (still_person_detector.h) looks for a person
+// standing still, and its detection seeds the disparity band as the motion would.
 // Thread-safety: not thread-safe (keeps the previous frame's disparity and the result buffers).
 #pragma once
 
@@ -20,6 +22,7 @@
 #include "segment/disparity_filter.h"
 #include "segment/floor_plane.h"
 #include "segment/frame_difference.h"
+#include "segment/still_person_detector.h"
 #include "stereo/rectification.h"
 #include "stereo/stereo_options.h"
 
@@ -43,6 +46,12 @@ struct SegmentOptions {
   // Report 5.1, a person near the background: a far surface in the band holding this share of the search
   // window's disparities outside the person cuts the band's far end (cut_before_background); 1 disables it.
   double background_peak_fraction = 0.15;
+  // A person who stands still from the start, or for longer than memory_frames, is found by a people detector
+  // (segment/still_person_detector.h) while nobody is followed, every still_person_interval_frames frames, at
+  // an SVM score of still_person_min_score or more.
+  bool detect_still_people = true;
+  int still_person_interval_frames = 5;
+  double still_person_min_score = 0.5;
   // The foot rows the floor removal takes are restored in Silhouette::feet_mask (restore_floor_contact); false:
   // feet_mask is the mask.
   bool restore_feet = true;
@@ -102,6 +111,7 @@ class Segmenter {
     cv::Rect window;
     cv::Rect person_box;  // where the person may be: the rest of the window is background
     bool from_motion = false;
+    bool from_detector = false;  // still_person_seed's
   };
   // The last silhouette, used as the seed while nothing moves (report 3.2: the disparity filter segments the
   // whole body even when only part of it moves).
@@ -119,6 +129,14 @@ class Segmenter {
   std::optional<double> motion_disparity(const cv::Mat& motion, const cv::Rect& box,
                                          const cv::Mat& previous_disparity16);
   bool memory_seed(Seed& seed) const;
+  // Nobody moves and nobody is remembered: a person standing still, found by the people detector, every
+  // still_person_interval_frames frames.
+  bool still_person_seed(const cv::Mat& left_gray, const cv::Mat& disparity16, Seed& seed);
+  // A detection's silhouette holds a person: its centre in the detection, its height a person's.
+  bool plausible_still_person(const Silhouette& person, const Seed& seed) const;
+  // The nearest quartile of the valid disparities in box (only under mask unless it is empty).
+  std::optional<double> nearest_quartile_disparity(const cv::Mat& disparity16, const cv::Rect& box,
+                                                   const cv::Mat& mask);
   cv::Rect grown_window(const cv::Rect& box) const;  // box grown by search_margin * its height, clipped
   bool segment_from(const Seed& seed, const cv::Mat& motion, const cv::Mat& disparity16, Silhouette& person);
   // Fills person.feet_mask and feet_bbox from the person's mask (in person_mask_).
@@ -130,6 +148,8 @@ class Segmenter {
   FloorPlane floor_;
   DisparityFilter filter_;
   ComponentSelector selector_;
+  StillPersonDetector detector_;
+  int detector_wait_frames_ = 0;  // frames until the detector runs again while nobody is followed
   Memory memory_;
   cv::Size image_size_;
   cv::Mat previous_disparity16_;
