@@ -51,7 +51,10 @@ core::Metrics MetricsTracker::update(const segment::Silhouette& person, const co
       m.accel_mps2 = k.accel_mps2;
     }
     if (waist.track != core::TrackState::kUntracked) {
-      const Kinematics k = filtered_kinematics_.update(waist.position_m, time_s);
+      // The path's fit smooths the steps itself: it takes the measurement the tracker accepted (the Kalman
+      // filter's value lags in a turn, and the path cut short there is too slow), the prediction otherwise.
+      const bool accepted = waist.track == core::TrackState::kFiltered && waist.has_measured;
+      const Kinematics k = filtered_kinematics_.update(accepted ? waist.measured_m : waist.position_m, time_s);
       m.speed_filtered_mps = k.speed_mps;
       m.accel_filtered_mps2 = k.accel_mps2;
     }

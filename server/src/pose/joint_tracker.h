@@ -26,13 +26,16 @@ namespace smc::pose {
 
 struct TrackingOptions {
   bool enabled = true;
-  double accel_noise_body_mps2 = 3.0;    // white acceleration noise of head, neck, waist, hips, shoulders
-  double accel_noise_limb_mps2 = 25.0;   // of knees, feet and hands (a swinging foot reaches 4 m/s in 0.1 s)
-  double measurement_noise_xy_m = 0.02;  // standard deviation of a joint's x and y measurement
-  double measurement_noise_z_m = 0.08;   // of its depth
-  double gate_sigmas = 4.0;              // innovation beyond this Mahalanobis distance is an outlier
-  int max_rejections = 3;                // outliers in a row after which the track restarts at the measurement
-  int max_coast_frames = 5;              // frames a joint is predicted without a measurement
+  double accel_noise_body_mps2 = 3.0;   // white acceleration noise of head, neck, waist, hips, shoulders
+  double accel_noise_limb_mps2 = 25.0;  // of knees, feet and hands (a swinging foot reaches 4 m/s in 0.1 s)
+  // Standard deviation of a joint's x and y measurement: the finders' image-plane errors on the synthetic seeds
+  // are 3-7 px at 3.5-4 m, 45-110 mm (at 0.02 m the filter followed every frame's jitter: head 3.95 px on seeds
+  // 301-308, 3.73 at 0.07; frames with a joint over 20 px 9.4 -> 7.6 %).
+  double measurement_noise_xy_m = 0.07;
+  double measurement_noise_z_m = 0.08;  // of its depth
+  double gate_sigmas = 4.0;             // innovation beyond this Mahalanobis distance is an outlier
+  int max_rejections = 3;               // outliers in a row after which the track restarts at the measurement
+  int max_coast_frames = 5;             // frames a joint is predicted without a measurement
   // Knees, feet and hands do not move at constant velocity (a foot stands, then swings): when false they are
   // filtered, but neither gated nor predicted.
   bool gate_limbs = false;

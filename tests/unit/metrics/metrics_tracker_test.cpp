@@ -124,6 +124,34 @@ TEST_F(MetricsFixture, ARestartedWaistTrackRestartsTheFilteredSpeed) {
   }
 }
 
+// The walking speed's path fit takes the measurement the tracker accepted, not the Kalman filter's value (which
+// lags, here as a standing track), and the prediction where the measurement was an outlier.
+TEST_F(MetricsFixture, TheWalkingSpeedFollowsTheAcceptedMeasurementsAndNotTheFiltersLag) {
+  const cv::Mat mask = walker_mask();
+  MetricsOptions options;
+  options.filtered_speed_window_s = 0.2;
+  MetricsTracker tracker{options};
+  core::Metrics metrics;
+  for (int i = 0; i < 12; ++i) {
+    const cv::Point3d measured(-1.0 + i * 0.04, 0.1, 3.5);                        // 1.2 m/s
+    core::Skeleton skeleton = skeleton_with_waist({160, 130}, {-1.0, 0.1, 3.5});  // the filter has not moved
+    core::KeypointEstimate& waist = skeleton[Keypoint::kWaist];
+    waist.has_measured = true;
+    waist.measured_m = measured;
+    // An outlier on frame 8: far off, and the tracker kept its prediction, which is on the walk.
+    waist.track = i == 8 ? core::TrackState::kRejected : core::TrackState::kFiltered;
+    if (i == 8) {
+      waist.measured_m = measured + cv::Point3d(0, 0, 2.0);
+      waist.position_m = measured;
+    }
+    metrics = update(tracker, mask, skeleton, i * kFrameS);
+    if (i >= 5) {
+      ASSERT_TRUE(std::isfinite(metrics.speed_filtered_mps)) << i;
+      EXPECT_NEAR(metrics.speed_filtered_mps, 1.2, 1e-6) << i;
+    }
+  }
+}
+
 TEST(MetricsOptions, RejectsAFilteredSpeedWindowOutOfRange) {
   MetricsOptions options;
   options.filtered_speed_window_s = 0.05;
