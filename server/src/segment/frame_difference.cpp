@@ -59,8 +59,14 @@ bool DoubleFrameDifference::push(const cv::Mat& grey) {
     // THRESH_BINARY keeps values strictly greater than the threshold: "> threshold" of eq. 2.7.
     cv::threshold(diff_current_, diff_current_, effective_threshold_, 255, cv::THRESH_BINARY);
   }
-  if (frames_ >= 2) {
-    cv::bitwise_and(diff_previous_, diff_current_, intersection_);  // eq. 2.8
+  if (frames_ >= 1) {
+    // From the third frame eq. 2.8; on the second the adjacent difference d_n alone (eq. 2.7), which marks the
+    // mover where it was in both frames: enough to seed the segmentation a frame earlier.
+    if (frames_ >= 2) {
+      cv::bitwise_and(diff_previous_, diff_current_, intersection_);
+    } else {
+      diff_current_.copyTo(intersection_);
+    }
     for (cv::Mat* buffer : {&dilated_, &closed_, &motion_}) (*buffer)(written_).setTo(0);
     written_ = cv::Rect();
     const cv::Rect box = mask_stats(intersection_, cv::Rect(0, 0, grey.cols, grey.rows)).bbox;

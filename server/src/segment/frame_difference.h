@@ -23,10 +23,12 @@ class DoubleFrameDifference {
  public:
   explicit DoubleFrameDifference(int threshold);
 
-  // Adds frame n (CV_8U grey). Returns true when motion() is defined, i.e. from the third frame on.
+  // Adds frame n (CV_8U grey). Returns true when motion() is defined, i.e. from the second frame on: there
+  // d_n alone (eq. 2.7, the mover at both positions), from the third d_{n-1} AND d_n.
   bool push(const cv::Mat& grey);
-  bool ready() const { return frames_ >= 3; }
-  // d_{n-1} AND d_n, closed and opened; CV_8U 0/255. Zero before ready(). Overwritten by the next push().
+  bool ready() const { return frames_ >= 2; }
+  // d_{n-1} AND d_n (on the second frame d_n), closed and opened; CV_8U 0/255. Zero before ready().
+  // Overwritten by the next push().
   const cv::Mat& motion() const { return motion_; }
   // The threshold d_n was made with: max(configured, noise-based).
   int effective_threshold() const { return effective_threshold_; }

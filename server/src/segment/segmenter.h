@@ -86,7 +86,7 @@ class Segmenter {
 
   // left_gray: rectified left image (CV_8U); disparity16: CV_16S fixed point of the same frame. difference: the
   // caller's double difference, into which left_gray has already been pushed (so difference.motion() is this
-  // frame's; before its third frame, no motion); the caller also resets it wherever it resets the segmenter.
+  // frame's; in its first frame, no motion); the caller also resets it wherever it resets the segmenter.
   // The result and its masks are valid until the next segment() or push() into difference, whichever comes first:
   // the person's mask is a buffer of the segmenter rewritten by the next call, and motion_mask a header of
   // difference.motion(). A consumer that keeps a mask longer must clone it (issue 7: no per-frame allocation).

@@ -13,7 +13,7 @@ namespace smc::pipeline {
 namespace {
 
 constexpr int kStillFrames = 28;  // 0.93 s at 30 fps: the arm starts rising at 1 s
-constexpr int kFirstFrameWithDifference = 2;
+constexpr int kFirstFrameWithDifference = 1;
 
 struct StillRun {
   int frames_with_person = 0;

@@ -17,13 +17,18 @@ cv::Mat frame_with_square(int x) {
 
 int count_in(const cv::Mat& mask, int x) { return cv::countNonZero(mask(cv::Rect(x, 50, kSquarePx, kSquarePx))); }
 
-TEST(DoubleFrameDifference, NotReadyBeforeThreeFrames) {
+TEST(DoubleFrameDifference, TheSecondFrameHasTheAdjacentDifferenceAndTheThirdTheDoubleOne) {
   DoubleFrameDifference difference(15);
   EXPECT_FALSE(difference.push(frame_with_square(10)));
   EXPECT_EQ(cv::countNonZero(difference.motion()), 0);
-  EXPECT_FALSE(difference.push(frame_with_square(40)));
-  EXPECT_EQ(cv::countNonZero(difference.motion()), 0);
+  // The second frame: d_n alone (eq. 2.7) holds the square at both positions, to seed the segmentation early.
+  EXPECT_TRUE(difference.push(frame_with_square(40)));
+  EXPECT_EQ(count_in(difference.motion(), 10), kSquarePx * kSquarePx);
+  EXPECT_EQ(count_in(difference.motion(), 40), kSquarePx * kSquarePx);
+  EXPECT_EQ(cv::countNonZero(difference.motion()), 2 * kSquarePx * kSquarePx);
+  // The third: eq. 2.8, only the middle position.
   EXPECT_TRUE(difference.push(frame_with_square(70)));
+  EXPECT_EQ(cv::countNonZero(difference.motion()), kSquarePx * kSquarePx);
 }
 
 TEST(DoubleFrameDifference, FastSquareAppearsOnlyAtItsMiddlePosition) {

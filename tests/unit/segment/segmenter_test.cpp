@@ -109,8 +109,8 @@ TEST(Segmenter, FindsTheMovingRectangleAndExcludesTheFloor) {
   for (int frame = 0; frame < 12; ++frame) {
     const int x = 60 + 4 * frame;
     const SegmentationResult& result = segmenter.segment(scene.left(x), scene.disparity(x));
-    if (frame < 2) {
-      EXPECT_TRUE(result.people.empty()) << "no motion before the third frame";
+    if (frame < 1) {
+      EXPECT_TRUE(result.people.empty()) << "no motion in the first frame";
       continue;
     }
     EXPECT_TRUE(result.floor_valid);
