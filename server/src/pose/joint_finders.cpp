@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "pose/moments.h"
 
@@ -18,6 +19,10 @@ constexpr double kBeyondFootRatio = 0.12;
 // The feet's band: the rows this far (body heights) above the lowest foot row. A lifted foot swings about 0.1
 // above the floor (plus a few rows where it is farther from the camera); the knees lie above, at about 0.28.
 constexpr double kFeetBandRatio = 0.12;
+// frontal_leg_tips: the gap between the legs is looked for this far above the feet (below the hands), in at
+// least this many rows.
+constexpr double kLegGapBandRatio = 0.25;
+constexpr int kMinLegGapRows = 3;
 
 // The pixel of rows [first_row, last_row] of the mask farthest from p.
 std::optional<cv::Point> farthest_from(const cv::Mat& mask, const cv::Rect& bbox, const cv::Point& p, int first_row,
@@ -37,6 +42,40 @@ std::optional<cv::Point> farthest_from(const cv::Mat& mask, const cv::Rect& bbox
     }
   }
   return best;
+}
+
+// A run of mask pixels in one row: columns first..last.
+struct Run {
+  int first = 0, last = 0;
+};
+
+std::vector<Run> runs_of(const unsigned char* row, const cv::Rect& bbox) {
+  std::vector<Run> runs;
+  for (int x = bbox.x; x < bbox.x + bbox.width; ++x) {
+    if (row[x] == 0) continue;
+    const int first = x;
+    while (x + 1 < bbox.x + bbox.width && row[x + 1] != 0) ++x;
+    runs.push_back({first, x});
+  }
+  return runs;
+}
+
+// The runs either side of a gap at split_x (the nearest on each side), if the row has a gap there.
+std::optional<std::array<Run, 2>> runs_beside(const std::vector<Run>& runs, double split_x) {
+  for (std::size_t i = 1; i < runs.size(); ++i) {
+    if (runs[i - 1].last < split_x && runs[i].first > split_x) return std::array<Run, 2>{runs[i - 1], runs[i]};
+  }
+  return std::nullopt;
+}
+
+// The span of the runs of a row that touch a run of the row above (8-connected); none when no run does.
+std::optional<Run> continued(const std::vector<Run>& runs, const Run& above) {
+  std::optional<Run> span;
+  for (const Run& r : runs) {
+    if (r.last < above.first - 1 || r.first > above.last + 1) continue;
+    span = span ? Run{std::min(span->first, r.first), std::max(span->last, r.last)} : r;
+  }
+  return span;
 }
 
 }  // namespace
@@ -115,6 +154,63 @@ std::array<std::optional<cv::Point>, 2> separate_feet(const cv::Mat& mask, const
   if (!other || cv::norm(*other - planted) < separation_px + kBeyondFootRatio * height_px) return tips;
   if (other->x < planted.x) return {other, planted};
   return {planted, other};
+}
+
+std::optional<std::array<std::optional<cv::Point>, 2>> frontal_leg_tips(const cv::Mat& mask, const cv::Rect& bbox,
+                                                                        int first_row, double height_px) {
+  const int bottom = bbox.y + bbox.height - 1;
+  const int top = std::max({first_row, bbox.y, bottom - static_cast<int>(std::lround(kLegGapBandRatio * height_px))});
+  // The gap between the legs: in each row of the band, the widest background run between mask runs.
+  std::vector<double> gap_centres;
+  for (int y = top; y <= bottom; ++y) {
+    const std::vector<Run> runs = runs_of(mask.ptr<unsigned char>(y), bbox);
+    int widest = 0;
+    double centre = 0;
+    for (std::size_t i = 1; i < runs.size(); ++i) {
+      const int width = runs[i].first - runs[i - 1].last - 1;
+      if (width > widest) {
+        widest = width;
+        centre = (runs[i - 1].last + runs[i].first) / 2.0;
+      }
+    }
+    if (widest > 0) gap_centres.push_back(centre);
+  }
+  if (static_cast<int>(gap_centres.size()) < kMinLegGapRows) return std::nullopt;
+  std::nth_element(gap_centres.begin(), gap_centres.begin() + gap_centres.size() / 2, gap_centres.end());
+  const double split_x = gap_centres[gap_centres.size() / 2];
+  // Each leg from the lowest row where the gap separates them down its own pixels: a leg ends where the next row
+  // has none next to it (the far foot, higher, ends above the near one, however wide the near foot is).
+  std::optional<std::array<Run, 2>> legs;
+  int row = bottom;
+  for (; row >= top && !legs; --row) legs = runs_beside(runs_of(mask.ptr<unsigned char>(row), bbox), split_x);
+  if (!legs) return std::nullopt;
+  std::array<std::optional<cv::Point>, 2> tips;
+  std::array<bool, 2> active = {true, true};
+  for (int y = row + 2; y <= bottom + 1 && (active[0] || active[1]); ++y) {
+    const std::vector<Run> runs = y <= bottom ? runs_of(mask.ptr<unsigned char>(y), bbox) : std::vector<Run>();
+    std::array<std::optional<Run>, 2> next;
+    for (std::size_t leg = 0; leg < 2; ++leg) {
+      if (active[leg]) next[leg] = continued(runs, (*legs)[leg]);
+    }
+    for (std::size_t leg = 0; leg < 2; ++leg) {
+      if (!active[leg]) continue;
+      if (!next[leg]) {  // the leg ended in the row above
+        tips[leg] = cv::Point(((*legs)[leg].first + (*legs)[leg].last) / 2, y - 1);
+        active[leg] = false;
+        continue;
+      }
+      Run run = *next[leg];
+      if (next[1 - leg] && next[1 - leg]->last >= run.first && next[1 - leg]->first <= run.last) {
+        // The feet touch: each keeps its side of the gap.
+        run = leg == 0 ? Run{run.first, std::min(run.last, static_cast<int>(std::floor(split_x)))}
+                       : Run{std::max(run.first, static_cast<int>(std::ceil(split_x))), run.last};
+        if (run.first > run.last) run = *next[leg];
+      }
+      (*legs)[leg] = run;
+    }
+  }
+  if (!tips[0] || !tips[1]) return std::nullopt;
+  return tips;
 }
 
 cv::Point2d local_centroid(const cv::Mat& mask, const cv::Point& p, double radius_px, int first_row) {

@@ -40,6 +40,15 @@ std::array<std::optional<cv::Point>, 2> separate_feet(const cv::Mat& mask, const
                                                       const std::array<std::optional<cv::Point>, 2>& tips,
                                                       double height_px);
 
+// Seen from the front the legs stand side by side, and the far foot, higher in the image, is nearer the centre of
+// mass than the near foot's inner edge: eq. 3.8/3.9 put both tips on the near foot. Here the legs are split at the
+// gap between them (its median column over the rows of the lowest quarter of the body from first_row on) and
+// followed down from the lowest row the gap separates them, each through its own pixels: a leg's tip is the middle
+// of its last row (where the feet touch, each keeps its side of the gap). None when fewer than 3 rows show a gap
+// (the legs overlap). Index 0 is the leg at smaller x.
+std::optional<std::array<std::optional<cv::Point>, 2>> frontal_leg_tips(const cv::Mat& mask, const cv::Rect& bbox,
+                                                                        int first_row, double height_px);
+
 // Centroid of the mask's pixels within radius_px of p (p itself when none), only those at first_row or below.
 cv::Point2d local_centroid(const cv::Mat& mask, const cv::Point& p, double radius_px, int first_row = 0);
 

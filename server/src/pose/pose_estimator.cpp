@@ -142,11 +142,21 @@ void move_trailing_foot_ahead(cv::Point2d& a, cv::Point2d& b, core::Direction di
   trailing.x += ahead * shift_px;
 }
 
-std::optional<Pair> find_feet(const Body& body, const PoseOptions& options) {
-  const std::array<std::optional<cv::Point>, 2> tips = separate_feet(
+// The feet's tips: seen from the front each leg's end below the gap between the legs, else eq. 3.8/3.9.
+std::array<std::optional<cv::Point>, 2> foot_tips(const Body& body, bool frontal) {
+  if (frontal) {
+    if (const auto legs = frontal_leg_tips(body.feet_mask, body.feet_bbox, body.regions.split_row, body.height_px)) {
+      return *legs;
+    }
+  }
+  return separate_feet(
       body.feet_mask, body.feet_bbox,
       farthest_lower_pixels(body.feet_mask, body.feet_bbox, body.com, body.regions.split_row),  // eq. 3.8, 3.9
       body.height_px);
+}
+
+std::optional<Pair> find_feet(const Body& body, const PoseOptions& options, bool frontal) {
+  const std::array<std::optional<cv::Point>, 2> tips = foot_tips(body, frontal);
   const double radius_px = std::max(1.0, options.foot_radius_ratio * body.height_px);
   const int foot_rows = static_cast<int>(std::lround(options.foot_height_ratio * body.height_px));
   Pair feet;
@@ -367,7 +377,11 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
 
   // Level 4: the feet, left/right from the movement direction.
   if (max_level >= 4 && level == 3) {
-    if (const std::optional<Pair> feet = find_feet(body, options_)) {
+    // Walking toward the camera the legs are seen from the front, side by side. (Walking away the split put the
+    // feet nearer their truth too, 7.19 -> 7.05 px on seeds 301-308, but their labels swapped in 9.9 % of frames
+    // instead of 6.6, which is not understood yet; standing or walking across, the eq. 3.8/3.9 tips are kept.)
+    const bool toward_camera = heading && heading->y < 0 && std::abs(heading->y) > std::abs(heading->x);
+    if (const std::optional<Pair> feet = find_feet(body, options_, toward_camera)) {
       const Pair sides = left_right(*feet, depth, vote_direction(side_heading), body.height_px, body,
                                     kFootDepthRaiseRatio, keepers == nullptr ? nullptr : &keepers->feet, side_heading);
       set(Keypoint::kFootLeft, sides[0]);

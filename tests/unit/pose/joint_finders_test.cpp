@@ -65,6 +65,53 @@ TEST(SeparateFeet, KeepsTipsOnTwoFeetAndFeetTogether) {
   EXPECT_TRUE(separate_feet(together, box, tips, box.height) == tips);
 }
 
+// Seen from the front, walking toward the camera: the near leg (left in the image) reaches lower and its foot,
+// fattened by the correlation window, spreads past the centre of mass's column; the far leg ends 18 px higher.
+cv::Mat frontal_legs() {
+  cv::Mat mask = cv::Mat::zeros(test::kImageSize, CV_8UC1);
+  cv::rectangle(mask, cv::Rect(136, 40, 48, 80), cv::Scalar(255), cv::FILLED);   // trunk, height 160 in all
+  cv::rectangle(mask, cv::Rect(140, 120, 18, 72), cv::Scalar(255), cv::FILLED);  // near leg: rows 120-191
+  cv::rectangle(mask, cv::Rect(140, 192, 29, 8), cv::Scalar(255), cv::FILLED);   // near foot: columns 140-168
+  cv::rectangle(mask, cv::Rect(164, 120, 16, 62), cv::Scalar(255), cv::FILLED);  // far leg: rows 120-181
+  return mask;
+}
+
+TEST(FrontalLegTips, FollowEachLegDownFromTheGapBetweenThem) {
+  const cv::Mat mask = frontal_legs();
+  const cv::Rect bbox = cv::boundingRect(mask);
+  // Eq. 3.8/3.9 and the lifted-foot search put both tips on the near foot, lower and so farther from the centre.
+  const cv::Point2d com(160, 110);
+  const auto report = separate_feet(mask, bbox, farthest_lower_pixels(mask, bbox, com, 120), bbox.height);
+  ASSERT_TRUE(report[0] && report[1]);
+  EXPECT_EQ(report[0]->y, 199) << *report[0];
+  EXPECT_EQ(report[1]->y, 199) << *report[1];
+  const auto tips = frontal_leg_tips(mask, bbox, 120, bbox.height);
+  ASSERT_TRUE(tips);
+  ASSERT_TRUE((*tips)[0] && (*tips)[1]);
+  EXPECT_EQ(*(*tips)[0], cv::Point(154, 199));  // the middle of each leg's last row
+  EXPECT_EQ(*(*tips)[1], cv::Point(171, 181));
+}
+
+TEST(FrontalLegTips, TouchingFeetKeepTheirSidesOfTheGap) {
+  cv::Mat mask = frontal_legs();
+  cv::rectangle(mask, cv::Rect(164, 182, 16, 18), cv::Scalar(255), cv::FILLED);  // the far leg down to the floor
+  const cv::Rect bbox = cv::boundingRect(mask);
+  const auto tips = frontal_leg_tips(mask, bbox, 120, bbox.height);
+  ASSERT_TRUE(tips);
+  ASSERT_TRUE((*tips)[0] && (*tips)[1]);
+  EXPECT_EQ((*tips)[0]->y, 199);
+  EXPECT_EQ((*tips)[1]->y, 199);
+  EXPECT_LT((*tips)[0]->x, 161);
+  EXPECT_GT((*tips)[1]->x, 161);
+}
+
+TEST(FrontalLegTips, NoneWhereTheLegsOverlap) {
+  cv::Mat mask = cv::Mat::zeros(test::kImageSize, CV_8UC1);
+  cv::rectangle(mask, cv::Rect(140, 40, 30, 161), cv::Scalar(255), cv::FILLED);
+  const cv::Rect bbox = cv::boundingRect(mask);
+  EXPECT_FALSE(frontal_leg_tips(mask, bbox, 120, bbox.height));
+}
+
 TEST(LocalCentroid, MovesATipTowardTheFoot) {
   const cv::Mat mask = test::draw_inverted_v();
   const cv::Point2d refined = local_centroid(mask, {125, 200}, 8.0);
