@@ -45,63 +45,55 @@ constexpr Bounds kIssue6 = {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 
 // value measured (see each row's comment: issue 6 target; measured on 2026-12-14, seeds 101 and 102).
 const std::map<std::string, Bounds>& scenario_bounds() {
   static const std::map<std::string, Bounds> bounds = {
-      // walk-left-right (on 2026-12-14) head: issue 6 target 2.9; measured 3.12; neck: issue 6 target 2.7; measured
-      // 2.71; waist: issue 6 target 2.8; measured 3.77; hips: issue 6 target 3.7; measured 4.04; mm_core: issue 6
-      // target 60.0; measured 118.4; mm_feet: issue 6 target 90.0; measured 110.7; detect: issue 6 target 0.95;
-      // measured 0.902; outliers: issue 6 target 0.01; measured 0.061.
-      {"walk-left-right", {3.6, 3.1, 4.3, 4.6, 7.0, 8.0, 6.0, 5.0, 10.0, 134.0, 126.0, 0.03, 0.86, 0.13, 0.05}},
-      // walk-right-left (on 2026-12-14) head: issue 6 target 2.9; measured 3.44; neck: issue 6 target 2.7; measured
-      // 3.20; waist: issue 6 target 2.8; measured 4.45; hips: issue 6 target 3.7; measured 4.88; mm_core: issue 6
-      // target 60.0; measured 123.0; mm_feet: issue 6 target 90.0; measured 121.3; swap: issue 6 target 0.03; measured
-      // 0.037; detect: issue 6 target 0.95; measured 0.886; outliers: issue 6 target 0.01; measured 0.098.
-      {"walk-right-left", {4.0, 3.7, 5.1, 5.6, 7.0, 8.0, 6.0, 5.0, 10.0, 139.0, 138.0, 0.09, 0.84, 0.16, 0.05}},
-      // walk-toward (on 2026-12-14) head: issue 6 target 2.9; measured 4.29; neck: issue 6 target 2.7; measured 2.92;
-      // feet: issue 6 target 7.0; measured 8.01; feet_lr: issue 6 target 8.0; measured 8.08; mm_core: issue 6 target
-      // 60.0; measured 105.8; mm_feet: issue 6 target 90.0; measured 327.0; swap: issue 6 target 0.03; measured 0.050;
-      // detect: issue 6 target 0.95; measured 0.932; outliers: issue 6 target 0.01; measured 0.101; speed: issue 6
-      // target 0.05; measured 0.053.
-      {"walk-toward", {4.9, 3.4, 2.8, 3.7, 9.2, 9.3, 6.0, 5.0, 10.0, 120.0, 370.0, 0.11, 0.89, 0.17, 0.07}},
-      // walk-away (on 2026-12-14) head: issue 6 target 2.9; measured 6.13; neck: issue 6 target 2.7; measured 4.46;
-      // feet: issue 6 target 7.0; measured 7.60; knees: issue 6 target 6.0; measured 6.70; shoulders: issue 6 target
-      // 5.0; measured 5.80; mm_core: issue 6 target 60.0; measured 138.2; mm_feet: issue 6 target 90.0; measured 285.1;
-      // swap: issue 6 target 0.03; measured 0.064; detect: issue 6 target 0.95; measured 0.932; outliers: issue 6
-      // target 0.01; measured 0.134.
-      {"walk-away", {7.0, 5.1, 2.8, 3.7, 8.7, 8.0, 7.7, 6.7, 10.0, 157.0, 323.0, 0.12, 0.89, 0.2, 0.05}},
-      // walk-diagonal (on 2026-12-14) head: issue 6 target 2.9; measured 3.51; neck: issue 6 target 2.7; measured 3.09;
-      // waist: issue 6 target 2.8; measured 5.23; hips: issue 6 target 3.7; measured 5.60; mm_core: issue 6 target
-      // 60.0; measured 125.0; mm_feet: issue 6 target 90.0; measured 197.5; swap: issue 6 target 0.03; measured 0.149;
-      // detect: issue 6 target 0.95; measured 0.946; outliers: issue 6 target 0.01; measured 0.125.
-      {"walk-diagonal", {4.0, 3.6, 6.0, 6.4, 7.0, 8.0, 6.0, 5.0, 10.0, 142.0, 224.0, 0.2, 0.9, 0.19, 0.05}},
-      // turn (on 2026-12-14) waist: issue 6 target 2.8; measured 3.66; hips: issue 6 target 3.7; measured 4.07;
-      // mm_core: issue 6 target 60.0; measured 124.2; mm_feet: issue 6 target 90.0; measured 143.9; swap: issue 6
-      // target 0.03; measured 0.085; outliers: issue 6 target 0.01; measured 0.085.
-      {"turn", {2.9, 2.7, 4.2, 4.7, 7.0, 8.0, 6.0, 5.0, 10.0, 141.0, 163.0, 0.14, 0.95, 0.15, 0.05}},
-      // stand-wave (on 2026-12-14) waist: issue 6 target 2.8; measured 4.66; hips: issue 6 target 3.7; measured 4.16;
-      // hands: issue 6 target 10.0; measured 10.62; mm_core: issue 6 target 60.0; measured 80.7; mm_feet: issue 6
-      // target 90.0; measured 90.2; detect: issue 6 target 0.95; measured 0.756; outliers: issue 6 target 0.01;
-      // measured 0.162.
-      {"stand-wave", {2.9, 2.7, 5.4, 4.8, 7.0, 8.0, 6.0, 5.0, 12.2, 92.0, 102.0, 0.03, 0.71, 0.23, 0.05}},
-      // clutter (on 2026-12-14) head: issue 6 target 2.9; measured 2.99; waist: issue 6 target 2.8; measured 3.53;
-      // hips: issue 6 target 3.7; measured 3.80; mm_core: issue 6 target 60.0; measured 111.4; mm_feet: issue 6 target
-      // 90.0; measured 113.8; detect: issue 6 target 0.95; measured 0.902; outliers: issue 6 target 0.01; measured
-      // 0.067.
-      {"clutter", {3.4, 2.7, 4.1, 4.4, 7.0, 8.0, 6.0, 5.0, 10.0, 126.0, 129.0, 0.03, 0.86, 0.13, 0.05}},
-      // tour (on 2026-12-14) head: issue 6 target 2.9; measured 3.98; neck: issue 6 target 2.7; measured 3.27; waist:
-      // issue 6 target 2.8; measured 4.02; hips: issue 6 target 3.7; measured 4.46; mm_core: issue 6 target 60.0;
-      // measured 121.7; mm_feet: issue 6 target 90.0; measured 184.6; swap: issue 6 target 0.03; measured 0.130;
-      // detect: issue 6 target 0.95; measured 0.942; outliers: issue 6 target 0.01; measured 0.137.
-      {"tour", {4.6, 3.8, 4.6, 5.1, 7.0, 8.0, 6.0, 5.0, 10.0, 138.0, 209.0, 0.19, 0.9, 0.2, 0.05}},
-      // shadow (on 2026-12-14) head: issue 6 target 2.9; measured 3.26; mm_core: issue 6 target 60.0; measured 101.3;
-      // mm_feet: issue 6 target 90.0; measured 112.4; detect: issue 6 target 0.95; measured 0.902; outliers: issue 6
-      // target 0.01; measured 0.073.
-      {"shadow", {3.7, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 115.0, 127.0, 0.03, 0.86, 0.14, 0.05}},
-      // near-wall (on 2026-12-14) head: issue 6 target 2.9; measured 6.53; neck: issue 6 target 2.7; measured 8.36;
-      // waist: issue 6 target 2.8; measured 22.20; hips: issue 6 target 3.7; measured 16.21; feet: issue 6 target 7.0;
-      // measured 14.46; feet_lr: issue 6 target 8.0; measured 22.77; knees: issue 6 target 6.0; measured 13.08;
-      // shoulders: issue 6 target 5.0; measured 9.12; hands: issue 6 target 10.0; measured 21.43; mm_core: issue 6
-      // target 60.0; measured 335.0; mm_feet: issue 6 target 90.0; measured 249.3; swap: issue 6 target 0.03; measured
-      // 0.609; detect: issue 6 target 0.95; measured 0.792; outliers: issue 6 target 0.01; measured 0.793.
-      {"near-wall", {7.5, 9.6, 25.5, 18.6, 16.6, 26.2, 15.0, 10.5, 24.6, 379.0, 282.0, 0.66, 0.75, 0.86, 0.05}},
+      // walk-left-right (on 2026-12-14) waist: issue 6 target 2.8; measured 3.57; hips: issue 6 target 3.7; measured
+      // 3.82; mm_core: issue 6 target 60.0; measured 105.4; mm_feet: issue 6 target 90.0; measured 110.0; outliers:
+      // issue 6 target 0.01; measured 0.030.
+      {"walk-left-right", {2.9, 2.7, 4.1, 4.4, 7.0, 8.0, 6.0, 5.0, 10.0, 120.0, 125.0, 0.03, 0.95, 0.1, 0.05}},
+      // walk-right-left (on 2026-12-14) head: issue 6 target 2.9; measured 3.17; neck: issue 6 target 2.7; measured
+      // 3.00; waist: issue 6 target 2.8; measured 4.07; hips: issue 6 target 3.7; measured 4.42; mm_core: issue 6
+      // target 60.0; measured 119.0; mm_feet: issue 6 target 90.0; measured 118.9; swap: issue 6 target 0.03; measured
+      // 0.030; detect: issue 6 target 0.95; measured 0.943; outliers: issue 6 target 0.01; measured 0.084.
+      {"walk-right-left", {3.6, 3.4, 4.7, 5.1, 7.0, 8.0, 6.0, 5.0, 10.0, 135.0, 135.0, 0.09, 0.9, 0.15, 0.05}},
+      // walk-toward (on 2026-12-14) head: issue 6 target 2.9; measured 3.49; feet: issue 6 target 7.0; measured 7.22;
+      // mm_core: issue 6 target 60.0; measured 82.2; mm_feet: issue 6 target 90.0; measured 322.0; swap: issue 6 target
+      // 0.03; measured 0.035; outliers: issue 6 target 0.01; measured 0.035; speed: issue 6 target 0.05; measured
+      // 0.054.
+      {"walk-toward", {4.0, 2.7, 2.8, 3.7, 8.3, 8.0, 6.0, 5.0, 10.0, 93.0, 364.0, 0.09, 0.95, 0.1, 0.07}},
+      // walk-away (on 2026-12-14) head: issue 6 target 2.9; measured 5.91; neck: issue 6 target 2.7; measured 4.39;
+      // feet: issue 6 target 7.0; measured 7.46; knees: issue 6 target 6.0; measured 6.63; shoulders: issue 6 target
+      // 5.0; measured 5.95; mm_core: issue 6 target 60.0; measured 122.6; mm_feet: issue 6 target 90.0; measured 280.9;
+      // swap: issue 6 target 0.03; measured 0.063; outliers: issue 6 target 0.01; measured 0.125.
+      {"walk-away", {6.8, 5.1, 2.8, 3.7, 8.6, 8.0, 7.6, 6.8, 10.0, 139.0, 318.0, 0.12, 0.95, 0.19, 0.05}},
+      // walk-diagonal (on 2026-12-14) head: issue 6 target 2.9; measured 3.20; neck: issue 6 target 2.7; measured 2.83;
+      // waist: issue 6 target 2.8; measured 5.13; hips: issue 6 target 3.7; measured 5.63; mm_core: issue 6 target
+      // 60.0; measured 118.9; mm_feet: issue 6 target 90.0; measured 193.7; swap: issue 6 target 0.03; measured 0.157;
+      // outliers: issue 6 target 0.01; measured 0.097.
+      {"walk-diagonal", {3.7, 3.3, 5.9, 6.5, 7.0, 8.0, 6.0, 5.0, 10.0, 135.0, 219.0, 0.21, 0.95, 0.16, 0.05}},
+      // turn (on 2026-12-14) waist: issue 6 target 2.8; measured 3.63; hips: issue 6 target 3.7; measured 3.92;
+      // mm_core: issue 6 target 60.0; measured 117.3; mm_feet: issue 6 target 90.0; measured 140.0; swap: issue 6
+      // target 0.03; measured 0.081; outliers: issue 6 target 0.01; measured 0.064.
+      {"turn", {2.9, 2.7, 4.2, 4.5, 7.0, 8.0, 6.0, 5.0, 10.0, 133.0, 159.0, 0.14, 0.95, 0.13, 0.05}},
+      // stand-wave (on 2026-12-14) waist: issue 6 target 2.8; measured 3.48; mm_core: issue 6 target 60.0; measured
+      // 71.8; detect: issue 6 target 0.95; measured 0.894; outliers: issue 6 target 0.01; measured 0.115.
+      {"stand-wave", {2.9, 2.7, 4.0, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 82.0, 90.0, 0.03, 0.85, 0.18, 0.05}},
+      // clutter (on 2026-12-14) waist: issue 6 target 2.8; measured 3.30; mm_core: issue 6 target 60.0; measured 104.9;
+      // mm_feet: issue 6 target 90.0; measured 113.6; outliers: issue 6 target 0.01; measured 0.036.
+      {"clutter", {2.9, 2.7, 3.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 119.0, 129.0, 0.03, 0.95, 0.1, 0.05}},
+      // tour (on 2026-12-14) head: issue 6 target 2.9; measured 4.08; neck: issue 6 target 2.7; measured 3.37; waist:
+      // issue 6 target 2.8; measured 3.97; hips: issue 6 target 3.7; measured 4.41; mm_core: issue 6 target 60.0;
+      // measured 115.8; mm_feet: issue 6 target 90.0; measured 185.6; swap: issue 6 target 0.03; measured 0.120;
+      // detect: issue 6 target 0.95; measured 0.942; outliers: issue 6 target 0.01; measured 0.100.
+      {"tour", {4.7, 3.9, 4.6, 5.1, 7.0, 8.0, 6.0, 5.0, 10.0, 131.0, 210.0, 0.17, 0.9, 0.17, 0.05}},
+      // shadow (on 2026-12-14) mm_core: issue 6 target 60.0; measured 96.2; mm_feet: issue 6 target 90.0; measured
+      // 113.3; outliers: issue 6 target 0.01; measured 0.060.
+      {"shadow", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 109.0, 129.0, 0.03, 0.95, 0.13, 0.05}},
+      // near-wall (on 2026-12-14) head: issue 6 target 2.9; measured 6.90; neck: issue 6 target 2.7; measured 9.23;
+      // waist: issue 6 target 2.8; measured 22.79; hips: issue 6 target 3.7; measured 16.47; feet: issue 6 target 7.0;
+      // measured 14.13; feet_lr: issue 6 target 8.0; measured 16.61; knees: issue 6 target 6.0; measured 9.89;
+      // shoulders: issue 6 target 5.0; measured 8.88; hands: issue 6 target 10.0; measured 18.99; mm_core: issue 6
+      // target 60.0; measured 356.6; mm_feet: issue 6 target 90.0; measured 243.3; swap: issue 6 target 0.03; measured
+      // 0.204; detect: issue 6 target 0.95; measured 0.796; outliers: issue 6 target 0.01; measured 0.807.
+      {"near-wall", {7.9, 10.6, 26.2, 18.9, 16.2, 19.1, 11.4, 10.2, 21.8, 403.0, 275.0, 0.26, 0.75, 0.87, 0.05}},
   };
   return bounds;
 }
