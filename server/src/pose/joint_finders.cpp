@@ -78,6 +78,61 @@ std::optional<Run> continued(const std::vector<Run>& runs, const Run& above) {
   return span;
 }
 
+// The median column of the gap between the legs over rows [top, bottom]: in each row the widest background run
+// between mask runs; none when fewer than kMinLegGapRows rows have one.
+std::optional<double> leg_gap_column(const cv::Mat& mask, const cv::Rect& bbox, int top, int bottom) {
+  std::vector<double> centres;
+  for (int y = top; y <= bottom; ++y) {
+    const std::vector<Run> runs = runs_of(mask.ptr<unsigned char>(y), bbox);
+    int widest = 0;
+    double centre = 0;
+    for (std::size_t i = 1; i < runs.size(); ++i) {
+      const int width = runs[i].first - runs[i - 1].last - 1;
+      if (width > widest) {
+        widest = width;
+        centre = (runs[i - 1].last + runs[i].first) / 2.0;
+      }
+    }
+    if (widest > 0) centres.push_back(centre);
+  }
+  if (static_cast<int>(centres.size()) < kMinLegGapRows) return std::nullopt;
+  std::nth_element(centres.begin(), centres.begin() + static_cast<std::ptrdiff_t>(centres.size() / 2), centres.end());
+  return centres[centres.size() / 2];
+}
+
+// Follows the two legs (their runs in row `row`) down through their own pixels: a leg ends where the next row has
+// none next to it, and its tip is the middle of its last run; where the feet touch, each keeps its side of split_x.
+std::optional<std::array<std::optional<cv::Point>, 2>> follow_legs_down(const cv::Mat& mask, const cv::Rect& bbox,
+                                                                        std::array<Run, 2> legs, int row,
+                                                                        double split_x) {
+  const int bottom = bbox.y + bbox.height - 1;
+  std::array<std::optional<cv::Point>, 2> tips;
+  for (int y = row + 1; y <= bottom + 1 && (!tips[0] || !tips[1]); ++y) {
+    const std::vector<Run> runs = y <= bottom ? runs_of(mask.ptr<unsigned char>(y), bbox) : std::vector<Run>();
+    std::array<std::optional<Run>, 2> next;
+    for (std::size_t leg = 0; leg < 2; ++leg) {
+      if (!tips[leg]) next[leg] = continued(runs, legs[leg]);
+    }
+    for (std::size_t leg = 0; leg < 2; ++leg) {
+      if (tips[leg]) continue;
+      if (!next[leg]) {
+        tips[leg] = cv::Point((legs[leg].first + legs[leg].last) / 2, y - 1);
+        continue;
+      }
+      legs[leg] = *next[leg];
+      const std::optional<Run>& other = next[1 - leg];
+      if (other && other->last >= legs[leg].first && other->first <= legs[leg].last) {
+        const Run clipped = leg == 0
+                                ? Run{legs[leg].first, std::min(legs[leg].last, static_cast<int>(std::floor(split_x)))}
+                                : Run{std::max(legs[leg].first, static_cast<int>(std::ceil(split_x))), legs[leg].last};
+        if (clipped.first <= clipped.last) legs[leg] = clipped;
+      }
+    }
+  }
+  if (!tips[0] || !tips[1]) return std::nullopt;
+  return tips;
+}
+
 }  // namespace
 
 bool inside(const cv::Mat& mask, const cv::Point2d& p) {
@@ -160,57 +215,16 @@ std::optional<std::array<std::optional<cv::Point>, 2>> frontal_leg_tips(const cv
                                                                         int first_row, double height_px) {
   const int bottom = bbox.y + bbox.height - 1;
   const int top = std::max({first_row, bbox.y, bottom - static_cast<int>(std::lround(kLegGapBandRatio * height_px))});
-  // The gap between the legs: in each row of the band, the widest background run between mask runs.
-  std::vector<double> gap_centres;
-  for (int y = top; y <= bottom; ++y) {
-    const std::vector<Run> runs = runs_of(mask.ptr<unsigned char>(y), bbox);
-    int widest = 0;
-    double centre = 0;
-    for (std::size_t i = 1; i < runs.size(); ++i) {
-      const int width = runs[i].first - runs[i - 1].last - 1;
-      if (width > widest) {
-        widest = width;
-        centre = (runs[i - 1].last + runs[i].first) / 2.0;
-      }
-    }
-    if (widest > 0) gap_centres.push_back(centre);
-  }
-  if (static_cast<int>(gap_centres.size()) < kMinLegGapRows) return std::nullopt;
-  std::nth_element(gap_centres.begin(), gap_centres.begin() + gap_centres.size() / 2, gap_centres.end());
-  const double split_x = gap_centres[gap_centres.size() / 2];
-  // Each leg from the lowest row where the gap separates them down its own pixels: a leg ends where the next row
-  // has none next to it (the far foot, higher, ends above the near one, however wide the near foot is).
-  std::optional<std::array<Run, 2>> legs;
-  int row = bottom;
-  for (; row >= top && !legs; --row) legs = runs_beside(runs_of(mask.ptr<unsigned char>(row), bbox), split_x);
-  if (!legs) return std::nullopt;
-  std::array<std::optional<cv::Point>, 2> tips;
-  std::array<bool, 2> active = {true, true};
-  for (int y = row + 2; y <= bottom + 1 && (active[0] || active[1]); ++y) {
-    const std::vector<Run> runs = y <= bottom ? runs_of(mask.ptr<unsigned char>(y), bbox) : std::vector<Run>();
-    std::array<std::optional<Run>, 2> next;
-    for (std::size_t leg = 0; leg < 2; ++leg) {
-      if (active[leg]) next[leg] = continued(runs, (*legs)[leg]);
-    }
-    for (std::size_t leg = 0; leg < 2; ++leg) {
-      if (!active[leg]) continue;
-      if (!next[leg]) {  // the leg ended in the row above
-        tips[leg] = cv::Point(((*legs)[leg].first + (*legs)[leg].last) / 2, y - 1);
-        active[leg] = false;
-        continue;
-      }
-      Run run = *next[leg];
-      if (next[1 - leg] && next[1 - leg]->last >= run.first && next[1 - leg]->first <= run.last) {
-        // The feet touch: each keeps its side of the gap.
-        run = leg == 0 ? Run{run.first, std::min(run.last, static_cast<int>(std::floor(split_x)))}
-                       : Run{std::max(run.first, static_cast<int>(std::ceil(split_x))), run.last};
-        if (run.first > run.last) run = *next[leg];
-      }
-      (*legs)[leg] = run;
+  const std::optional<double> split_x = leg_gap_column(mask, bbox, top, bottom);
+  if (!split_x) return std::nullopt;
+  // From the lowest row the gap separates the legs.
+  for (int row = bottom; row >= top; --row) {
+    if (const std::optional<std::array<Run, 2>> legs =
+            runs_beside(runs_of(mask.ptr<unsigned char>(row), bbox), *split_x)) {
+      return follow_legs_down(mask, bbox, *legs, row, *split_x);
     }
   }
-  if (!tips[0] || !tips[1]) return std::nullopt;
-  return tips;
+  return std::nullopt;
 }
 
 cv::Point2d local_centroid(const cv::Mat& mask, const cv::Point& p, double radius_px, int first_row) {
