@@ -78,12 +78,18 @@ std::optional<Run> continued(const std::vector<Run>& runs, const Run& above) {
   return span;
 }
 
-// The median column of the gap between the legs over rows [top, bottom]: in each row the widest background run
+// The runs of each row of a band of the mask, top to bottom.
+std::vector<std::vector<Run>> runs_of_rows(const cv::Mat& mask, const cv::Rect& bbox, int top, int bottom) {
+  std::vector<std::vector<Run>> rows;
+  for (int y = top; y <= bottom; ++y) rows.push_back(runs_of(mask.ptr<unsigned char>(y), bbox));
+  return rows;
+}
+
+// The median column of the gap between the legs over a band's rows: in each row the widest background run
 // between mask runs; none when fewer than kMinLegGapRows rows have one.
-std::optional<double> leg_gap_column(const cv::Mat& mask, const cv::Rect& bbox, int top, int bottom) {
+std::optional<double> leg_gap_column(const std::vector<std::vector<Run>>& band) {
   std::vector<double> centres;
-  for (int y = top; y <= bottom; ++y) {
-    const std::vector<Run> runs = runs_of(mask.ptr<unsigned char>(y), bbox);
+  for (const std::vector<Run>& runs : band) {
     int widest = 0;
     double centre = 0;
     for (std::size_t i = 1; i < runs.size(); ++i) {
@@ -100,15 +106,17 @@ std::optional<double> leg_gap_column(const cv::Mat& mask, const cv::Rect& bbox, 
   return centres[centres.size() / 2];
 }
 
-// Follows the two legs (their runs in row `row`) down through their own pixels: a leg ends where the next row has
-// none next to it, and its tip is the middle of its last run; where the feet touch, each keeps its side of split_x.
-std::optional<std::array<std::optional<cv::Point>, 2>> follow_legs_down(const cv::Mat& mask, const cv::Rect& bbox,
-                                                                        std::array<Run, 2> legs, int row,
-                                                                        double split_x) {
-  const int bottom = bbox.y + bbox.height - 1;
+// Follows the two legs (their runs in the band's row `row`) down through their own pixels, to the band's last row:
+// a leg ends where the next row has none next to it, and its tip is the middle of its last run; where the feet
+// touch, each keeps its side of split_x. band_top: the image row of band[0].
+std::optional<std::array<std::optional<cv::Point>, 2>> follow_legs_down(const std::vector<std::vector<Run>>& band,
+                                                                        int band_top, std::array<Run, 2> legs,
+                                                                        std::size_t row, double split_x) {
   std::array<std::optional<cv::Point>, 2> tips;
-  for (int y = row + 1; y <= bottom + 1 && (!tips[0] || !tips[1]); ++y) {
-    const std::vector<Run> runs = y <= bottom ? runs_of(mask.ptr<unsigned char>(y), bbox) : std::vector<Run>();
+  const std::vector<Run> below_band;
+  for (std::size_t i = row + 1; i <= band.size() && (!tips[0] || !tips[1]); ++i) {
+    const std::vector<Run>& runs = i < band.size() ? band[i] : below_band;
+    const int y = band_top + static_cast<int>(i);
     std::array<std::optional<Run>, 2> next;
     for (std::size_t leg = 0; leg < 2; ++leg) {
       if (!tips[leg]) next[leg] = continued(runs, legs[leg]);
@@ -215,13 +223,13 @@ std::optional<std::array<std::optional<cv::Point>, 2>> frontal_leg_tips(const cv
                                                                         int first_row, double height_px) {
   const int bottom = bbox.y + bbox.height - 1;
   const int top = std::max({first_row, bbox.y, bottom - static_cast<int>(std::lround(kLegGapBandRatio * height_px))});
-  const std::optional<double> split_x = leg_gap_column(mask, bbox, top, bottom);
+  const std::vector<std::vector<Run>> band = runs_of_rows(mask, bbox, top, bottom);
+  const std::optional<double> split_x = leg_gap_column(band);
   if (!split_x) return std::nullopt;
   // From the lowest row the gap separates the legs.
-  for (int row = bottom; row >= top; --row) {
-    if (const std::optional<std::array<Run, 2>> legs =
-            runs_beside(runs_of(mask.ptr<unsigned char>(row), bbox), *split_x)) {
-      return follow_legs_down(mask, bbox, *legs, row, *split_x);
+  for (std::size_t row = band.size(); row-- > 0;) {
+    if (const std::optional<std::array<Run, 2>> legs = runs_beside(band[row], *split_x)) {
+      return follow_legs_down(band, top, *legs, row, *split_x);
     }
   }
   return std::nullopt;

@@ -58,14 +58,6 @@ cv::Rect Segmenter::grown_window(const cv::Rect& box) const {
   return grown & cv::Rect(0, 0, image_size_.width, image_size_.height);
 }
 
-std::optional<double> Segmenter::motion_disparity(const cv::Mat& motion, const cv::Rect& box,
-                                                  const cv::Mat& previous_disparity16) {
-  // The motion mask marks the mover where it was in frame n-1 (eq. 2.8), so its disparity is read from frame
-  // n-1. Mostly those pixels are the mover; the others are what it uncovers or, for a limb swinging back and
-  // forth, where it was two frames ago: background, always farther. So the upper quartile, not the mean.
-  return nearest_quartile_disparity(previous_disparity16, box, motion);
-}
-
 std::optional<double> Segmenter::nearest_quartile_disparity(const cv::Mat& disparity16, const cv::Rect& box,
                                                             const cv::Mat& mask) {
   const int max16 = (stereo_options_.min_disparity + stereo_options_.num_disparities) * stereo::kDisparityScale;
@@ -98,7 +90,10 @@ bool Segmenter::motion_seed(const cv::Mat& motion, const cv::Mat& previous_dispa
     return false;
   }
   seed.com_px = stats.com_px;
-  std::optional<double> disparity_px = motion_disparity(motion, stats.bbox, previous_disparity16);
+  // The motion mask marks the mover where it was in frame n-1 (eq. 2.8), so its disparity is read from frame
+  // n-1. Mostly those pixels are the mover; the others are what it uncovers or, for a limb swinging back and
+  // forth, where it was two frames ago: background, always farther. So the upper quartile, not the mean.
+  std::optional<double> disparity_px = nearest_quartile_disparity(previous_disparity16, stats.bbox, motion);
   if (!disparity_px) {
     // Too few moving pixels with a disparity (a textureless mover): the ROI look-up at the centre (report 3.3).
     stereo::DepthLookup plain(previous_disparity16, geometry_, stereo_options_);
@@ -154,7 +149,6 @@ bool Segmenter::still_person_seed(const cv::Mat& left_gray, const cv::Mat& dispa
   seed.window = grown_window(detection->box & image);
   seed.person_box = grown_box(detection->box) & image;
   seed.from_motion = false;
-  seed.from_detector = true;
   return true;
 }
 
@@ -247,11 +241,14 @@ const SegmentationResult& Segmenter::segment(const cv::Mat& left_gray, const Dou
   Seed seed;
   bool found = difference.ready() && !previous_disparity16_.empty() &&
                motion_seed(motion, previous_disparity16_, seed) && segment_from(seed, motion, disparity16, person);
+  // While someone is followed the detector waits; once nobody is, it runs at once.
   if (found) {
     memory_.frames_without_motion = 0;
+    detector_wait_frames_ = 0;
   } else if (memory_seed(seed)) {
     ++memory_.frames_without_motion;
     found = segment_from(seed, motion, disparity16, person);
+    if (found) detector_wait_frames_ = 0;
   } else {
     // Nobody moves and nobody is remembered (any more): someone may stand still.
     memory_.valid = false;
@@ -261,8 +258,6 @@ const SegmentationResult& Segmenter::segment(const cv::Mat& left_gray, const Dou
             segment_from(seed, motion, disparity16, person) && plausible_still_person(person, seed);
     memory_.frames_without_motion = 0;  // seen by the detector: remembered as long again
   }
-  // While someone is followed the detector waits; once nobody is, it runs at once.
-  if (found && !seed.from_detector) detector_wait_frames_ = 0;
   if (found) {
     memory_.valid = true;
     memory_.com_px = person.com_px;

@@ -111,7 +111,6 @@ class Segmenter {
     cv::Rect window;
     cv::Rect person_box;  // where the person may be: the rest of the window is background
     bool from_motion = false;
-    bool from_detector = false;  // still_person_seed's
   };
   // The last silhouette, used as the seed while nothing moves (report 3.2: the disparity filter segments the
   // whole body even when only part of it moves).
@@ -126,8 +125,6 @@ class Segmenter {
 
   // previous_disparity16: the disparity of frame n-1, where the motion mask shows the mover.
   bool motion_seed(const cv::Mat& motion, const cv::Mat& previous_disparity16, Seed& seed);
-  std::optional<double> motion_disparity(const cv::Mat& motion, const cv::Rect& box,
-                                         const cv::Mat& previous_disparity16);
   bool memory_seed(Seed& seed) const;
   // Nobody moves and nobody is remembered: a person standing still, found by the people detector, every
   // still_person_interval_frames frames.
