@@ -67,6 +67,7 @@ void visit_fields(pose::PoseOptions& o, Visitor&& field) {
   field("hip_inward_ratio", o.hip_inward_ratio);
   field("hip_inward_ratio_lateral", o.hip_inward_ratio_lateral);
   field("waist_offset_ratio", o.waist_offset_ratio);
+  field("waist_height_ratio", o.waist_height_ratio);
   field("waist_lean_ratio", o.waist_lean_ratio);
   field("joint_depth_offset_m", o.joint_depth_offset_m);
   field("trunk_depth_from_torso", o.trunk_depth_from_torso);

@@ -28,6 +28,7 @@ constexpr double kHeadWindowRatio = 0.06;       // half width of the head search
 constexpr double kSideDepthRadiusRatio = 0.04;  // ROI radius of the left/right depth comparison
 constexpr double kFootDepthRaiseRatio = 0.12;   // feet: depth compared on the shin, this far above the foot
 constexpr double kMinHalfWidthPx = 1.0;
+constexpr double kCrownWindowRatio = 0.12;  // half width (body heights) around the centroid's column for the crown
 constexpr double kMaxLeanRad = 25.0 * CV_PI / 180.0;  // an axis farther from vertical is pulled by the arms
 constexpr double kConfidenceDirect = 1.0, kConfidenceRoi = 0.8, kConfidenceBody = 0.5, kConfidenceNoDepth = 0.25;
 
@@ -39,13 +40,26 @@ struct Body {
   const cv::Mat& feet_mask;  // mask with the feet's lowest rows restored (segment::Silhouette::feet_mask)
   cv::Rect feet_bbox;
   BodyRegions regions;
-  cv::Point2d com;
+  cv::Point2d com;    // where the head, feet and limb searches start
+  cv::Point2d waist;  // the reported waist; the hips lie on its row
   core::PrincipalAxis axis;
   AxisExtent extent;
   double height_px = 0;  // extent along the principal axis (level 1: the box height)
 };
 
 int box_bottom(const cv::Rect& r) { return r.y + r.height - 1; }
+
+// The silhouette's highest row within half_width columns of centre_x: the crown, not a hand raised beside it.
+int crown_row(const cv::Mat& mask, const cv::Rect& bbox, double centre_x, double half_width) {
+  const int first = std::max(bbox.x, static_cast<int>(std::floor(centre_x - half_width)));
+  const int last = std::min(bbox.x + bbox.width - 1, static_cast<int>(std::ceil(centre_x + half_width)));
+  if (first > last) return bbox.y;
+  const cv::Rect band(first, bbox.y, last - first + 1, bbox.height);
+  for (int y = 0; y < band.height; ++y) {
+    if (cv::countNonZero(mask(band).row(y)) > 0) return band.y + y;
+  }
+  return bbox.y;
+}
 
 // The upward unit vector of an axis angle, when it lies within kMaxLeanRad of the image vertical.
 std::optional<cv::Point2d> upward(double angle_rad) {
@@ -180,7 +194,7 @@ double hip_inward_ratio(const PoseOptions& options, core::Direction direction) {
 }
 
 std::optional<Pair> find_hips(const Body& body, const PoseOptions& options, core::Direction movement) {
-  if (!near_inside(body.mask, body.com)) return std::nullopt;
+  if (!near_inside(body.mask, body.waist)) return std::nullopt;
   // Orthogonal to the principal axis (report 3.4): the lower body's, where the hips are and the arms are not,
   // else the whole body's, else the vertical.
   const core::PrincipalAxis lower = principal_axis(body.regions.lower);
@@ -189,10 +203,10 @@ std::optional<Pair> find_hips(const Body& body, const PoseOptions& options, core
   Pair hips;
   for (int side = 0; side < 2; ++side) {
     const cv::Point2d direction = side == 0 ? -across : across;
-    const std::optional<cv::Point2d> edge = march_to_edge(body.mask, body.com, direction, kHipGapPx);
-    if (!edge || cv::norm(*edge - body.com) < kMinHalfWidthPx) return std::nullopt;
+    const std::optional<cv::Point2d> edge = march_to_edge(body.mask, body.waist, direction, kHipGapPx);
+    if (!edge || cv::norm(*edge - body.waist) < kMinHalfWidthPx) return std::nullopt;
     // Report: "a pre-specified value added ... to ensure the hip position is inside the silhouette".
-    hips[static_cast<std::size_t>(side)] = *edge + (body.com - *edge) * hip_inward_ratio(options, movement);
+    hips[static_cast<std::size_t>(side)] = *edge + (body.waist - *edge) * hip_inward_ratio(options, movement);
   }
   if (hips[0].x > hips[1].x) std::swap(hips[0], hips[1]);
   return hips;
@@ -305,9 +319,10 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   const bool feet_restored = !person.feet_mask.empty() && person.feet_mask.size() == person.mask.size();
   const cv::Mat& feet_mask = feet_restored ? person.feet_mask : person.mask;
   const cv::Rect feet_bbox = feet_restored ? person.feet_bbox & cv::Rect(0, 0, feet_mask.cols, feet_mask.rows) : bbox;
-  Body body{person.mask, feet_mask, feet_bbox, body_regions(person.mask, bbox), {}, {}, {}, 0};
+  Body body{person.mask, feet_mask, feet_bbox, body_regions(person.mask, bbox), {}, {}, {}, {}, 0};
   if (body.regions.whole.area_px <= 0) return skeleton;
   body.com = body.regions.whole.centroid;  // the waist (report 3.4, "Centre of Mass")
+  body.waist = body.com;
   body.height_px = bbox.height;
   const bool lateral = core::is_lateral(direction);
 
@@ -341,7 +356,14 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
       const core::PrincipalAxis lower = principal_axis(body.regions.lower);
       const double offset_ratio = lateral ? options_.waist_offset_ratio : 0.0;
       body.com += body_up({&lower, &body.axis}, options_.min_elongation) * (offset_ratio * body.height_px);
-      set(Keypoint::kWaist, body.com);
+      body.waist = body.com;
+      if (options_.waist_height_ratio > 0) {
+        // The centroid's height depends on the view (spread legs pull it down from the side) and on how much of
+        // a far walker's lower legs the floor removal took; the crown and the restored soles do not.
+        const int crown = crown_row(person.mask, bbox, body.regions.whole.centroid.x, kCrownWindowRatio * bbox.height);
+        body.waist.y = crown + options_.waist_height_ratio * (box_bottom(feet_bbox) - crown);
+      }
+      set(Keypoint::kWaist, body.waist);
       level = 2;
     }
   }
@@ -350,6 +372,8 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   if (max_level >= 3 && level == 2 && body.regions.lower.area_px > 0) {
     if (const std::optional<cv::Point2d> head = find_head(body, options_)) {
       set(Keypoint::kHead, *head);
+      // From the centroid: the limbs' arm model is fitted to this neck (from the lower waist, stand-wave's waving
+      // hand was lost in a third of its frames on seed 202).
       set(Keypoint::kNeck, body.com + (*head - body.com) * options_.neck_ratio);
       set(Keypoint::kLowerEnd, {body.regions.lower.centroid.x, static_cast<double>(box_bottom(bbox))});
       level = 3;

@@ -47,9 +47,16 @@ struct PoseOptions {
   double trailing_foot_ahead_ratio = 0.05;
   double min_leg_ratio = 0.3;  // a foot must lie this far below the waist, fraction of the body height
   // Seen from the side, the silhouette's centre of mass lies below the hip joints (the spread legs widen the
-  // lower body); when walking parallel to the camera the waist is raised along the axis by this fraction of
-  // the body height (0 = the report's centre of mass everywhere).
+  // lower body); when walking parallel to the camera it is raised along the axis by this fraction of the body
+  // height. The head, feet and limbs are searched from this point; it is the waist when waist_height_ratio is 0
+  // (and both 0 = the report's centre of mass everywhere).
   double waist_offset_ratio = 0.05;
+  // The waist's (and the hip scan line's) row: this fraction of the stature down from the crown (the highest
+  // row near the centroid's column) to the soles (the feet's restored rows). The hip joints lie at 0.53 of the
+  // stature above the floor (Drillis and Contini); 0.473 measured on the synthetic scenarios (seeds 201-203:
+  // 0.47 +- 0.03 of the mask's crown-to-sole height in every scenario, where the centroid scattered by 0.04
+  // around a mean that depends on the view). 0 = the centroid above.
+  double waist_height_ratio = 0.473;
   // Walking parallel to the camera the trunk leans forward, which puts the silhouette's centre of mass ahead of
   // the pelvis: the waist is moved back against the walking direction by this fraction of the body height.
   double waist_lean_ratio = 0.02;

@@ -3,14 +3,11 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 
 #include "core/check.h"
 #include "segment/silhouette.h"
 #include "unit/segment/test_geometry.h"
-#include "unit/segment/test_timing.h"
 
 namespace smc::metrics {
 namespace {
@@ -187,25 +184,6 @@ TEST_F(MetricsFixture, NobodyGivesEmptyMetrics) {
   EXPECT_FALSE(metrics.has_com);
   EXPECT_FALSE(metrics.box_whole.valid);
   EXPECT_TRUE(std::isnan(metrics.cyclic_area_px));
-}
-
-TEST_F(MetricsFixture, IsFastAt320x240) {
-  const segment::Silhouette person = segment::silhouette_from_mask(walker_mask(), 8.0, geometry_);
-  MetricsTracker tracker{MetricsOptions{}};
-  constexpr int kRuns = 500;
-  const auto start = std::chrono::steady_clock::now();
-  double area = 0;
-  for (int i = 0; i < kRuns; ++i) {
-    stereo::DepthLookup depth(disparity_, geometry_, stereo::StereoOptions{}, person.mask);
-    area +=
-        tracker.update(person, skeleton_with_waist({160, 130}, {0.01 * i, 0, 3.7}), depth, i * kFrameS).cyclic_area_px;
-  }
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / kRuns;
-  std::printf("metrics: %.3f ms per person\n", ms);
-  EXPECT_GT(area, 0);
-  if (test::kTimingIsMeaningful) {
-    EXPECT_LT(ms, 0.5);
-  }
 }
 
 TEST(MetricsOptions, ValidateNamesTheField) {

@@ -57,6 +57,8 @@ TEST(Config, RefusalsNameTheField) {
   EXPECT_EQ(patch_error({{"stereo", {{"matcher", "census"}}}}),
             "stereo.matcher must be \"bm\" or \"sgbm\", got \"census\"");
   EXPECT_EQ(patch_error({{"pose", {{"model_level", 9}}}}), "pose.model_level must be in [0, 6], got 9");
+  EXPECT_EQ(patch_error({{"pose", {{"waist_height_ratio", 0.9}}}}),
+            "pose.waist_height_ratio must be in [0, 0.7], got 0.9");
   EXPECT_EQ(patch_error({{"segment", {{"still_person_interval_frames", 0}}}}),
             "segment.still_person_interval_frames must be in [1, 100000], got 0");
   EXPECT_EQ(patch_error({{"segment", {{"detect_still_people", 1}}}}),

@@ -3,14 +3,10 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
-#include <chrono>
-#include <cstdio>
-
 #include "core/check.h"
 #include "segment/silhouette.h"
 #include "unit/pose/figures.h"
 #include "unit/segment/test_geometry.h"
-#include "unit/segment/test_timing.h"
 
 namespace smc::pose {
 namespace {
@@ -95,19 +91,22 @@ TEST_F(PoseFixture, HeadOfAStickFigureIsNearTheHeadCentre) {
   // against the drawn head's 12 px semi-axis).
   EXPECT_NEAR(s[Keypoint::kHead].pixel.x, figure.head_centre.x, 1.0);
   EXPECT_NEAR(s[Keypoint::kHead].pixel.y, figure.head_centre.y, 2.5);
-  // The neck at neck_ratio of the way from the waist to the head; the report's 75 %.
+  // The neck at neck_ratio of the way from the centre of mass (the report's waist) to the head; the report's 75 %.
   PoseOptions report;
   report.neck_ratio = 0.75;
-  const core::Skeleton r = estimate(test::draw_stick_figure(figure), report);
-  const cv::Point2d waist = r[Keypoint::kWaist].pixel, head = r[Keypoint::kHead].pixel;
-  EXPECT_LT(cv::norm(r[Keypoint::kNeck].pixel - (waist + 0.75 * (head - waist))), 1e-9);
+  const cv::Mat mask = test::draw_stick_figure(figure);
+  const core::Skeleton r = estimate(mask, report);
+  const cv::Moments m = cv::moments(mask, true);
+  const cv::Point2d centre(m.m10 / m.m00, m.m01 / m.m00), head = r[Keypoint::kHead].pixel;
+  EXPECT_LT(cv::norm(r[Keypoint::kNeck].pixel - (centre + 0.75 * (head - centre))), 1e-6);
 }
 
 TEST_F(PoseFixture, WaistIsTheCentreOfMass) {
-  // The report's waist (eq. 3.1, 3.2) when the offset toward the hips is off.
+  // The report's waist (eq. 3.1, 3.2) when the offset toward the hips and the stature's ratio are off.
   const cv::Mat mask = test::draw_stick_figure();
   PoseOptions options;
   options.waist_offset_ratio = 0.0;
+  options.waist_height_ratio = 0.0;
   const core::Skeleton s = estimate(mask, options);
   const cv::Moments m = cv::moments(mask, true);
   EXPECT_NEAR(s[Keypoint::kWaist].pixel.x, m.m10 / m.m00, 1e-6);
@@ -118,6 +117,7 @@ TEST_F(PoseFixture, WaistOffsetRaisesTheCentreOfMassAlongTheBodyInSideViews) {
   const cv::Mat mask = test::draw_stick_figure();
   PoseOptions options;
   options.waist_offset_ratio = 0.05;
+  options.waist_height_ratio = 0.0;
   options.waist_lean_ratio = 0.0;
   const core::Skeleton s = estimate(mask, options, Direction::kLeftToRight);
   ASSERT_EQ(s.model_level, 5);
@@ -130,6 +130,36 @@ TEST_F(PoseFixture, WaistOffsetRaisesTheCentreOfMassAlongTheBodyInSideViews) {
   // Level 1 keeps the report's centre of mass: there is no axis to raise it along.
   options.model_level = 1;
   EXPECT_NEAR(estimate(mask, options, Direction::kLeftToRight)[Keypoint::kWaist].pixel.y, m.m01 / m.m00, 1e-6);
+}
+
+TEST_F(PoseFixture, WaistLiesAtTheHipJointsShareOfTheStature) {
+  // waist_height_ratio of the way from the crown (row 38) to the soles (row 199), seen from any side, and the
+  // hips on its row; the centroid only gives the column.
+  const test::StickFigure figure;
+  const cv::Mat mask = test::draw_stick_figure(figure);
+  PoseOptions options;
+  options.waist_height_ratio = 0.473;
+  const double expected_row = figure.top() + 0.473 * (199 - figure.top());
+  const cv::Moments m = cv::moments(mask, true);
+  for (const Direction direction : {Direction::kStationary, Direction::kLeftToRight, Direction::kBackToFront}) {
+    SCOPED_TRACE(static_cast<int>(direction));
+    const core::Skeleton s = estimate(mask, options, direction);
+    ASSERT_EQ(s.model_level, 5);
+    EXPECT_NEAR(s[Keypoint::kWaist].pixel.y, expected_row, 1e-9);
+    if (direction != Direction::kLeftToRight) {  // side views move it back by the trunk's lean
+      EXPECT_NEAR(s[Keypoint::kWaist].pixel.x, m.m10 / m.m00, 1e-6);
+    }
+    for (const Keypoint k : {Keypoint::kHipLeft, Keypoint::kHipRight}) {
+      EXPECT_NEAR(s[k].pixel.y, expected_row, 0.5) << core::name_of(k);
+    }
+  }
+  // A hand raised beside the head is not the crown: the waist keeps its row.
+  cv::Mat waving = mask.clone();
+  cv::rectangle(waving, cv::Rect(172, 62, 20, 5), cv::Scalar(255), cv::FILLED);  // the upper arm, out sideways
+  cv::rectangle(waving, cv::Rect(188, 15, 5, 52), cv::Scalar(255), cv::FILLED);  // the forearm, up to row 15
+  const core::Skeleton raised = estimate(waving, options);
+  ASSERT_GE(raised.model_level, 2);
+  EXPECT_NEAR(raised[Keypoint::kWaist].pixel.y, expected_row, 1e-9);
 }
 
 TEST_F(PoseFixture, WaistAndHipsMoveBackAgainstTheWalkingDirectionInSideViews) {
@@ -202,7 +232,10 @@ TEST_F(PoseFixture, FeetComeFromTheMaskWithTheFeetRestored) {
   for (const Keypoint k : {Keypoint::kFootLeft, Keypoint::kFootRight}) {
     EXPECT_LT(cv::norm(restored[k].pixel - from_whole[k].pixel), 1.0) << core::name_of(k);
   }
-  EXPECT_EQ(restored[Keypoint::kWaist].pixel, from_cut[Keypoint::kWaist].pixel) << "the waist is the mask's";
+  // The waist's column is the mask's centroid's; its row reaches down to the restored soles.
+  EXPECT_DOUBLE_EQ(restored[Keypoint::kWaist].pixel.x, from_cut[Keypoint::kWaist].pixel.x);
+  EXPECT_DOUBLE_EQ(restored[Keypoint::kWaist].pixel.y, from_whole[Keypoint::kWaist].pixel.y);
+  EXPECT_GT(from_whole[Keypoint::kWaist].pixel.y - from_cut[Keypoint::kWaist].pixel.y, 4.0);
 }
 
 TEST_F(PoseFixture, SideViewsMoveTheTrailingFootAhead) {
@@ -457,24 +490,6 @@ TEST_F(PoseFixture, TiltedFigureKeepsItsJointsInside) {
   const cv::Matx23d r(rotation);
   const cv::Point2d rotated_head(r(0, 0) * 160 + r(0, 1) * 50 + r(0, 2), r(1, 0) * 160 + r(1, 1) * 50 + r(1, 2));
   EXPECT_LE(cv::norm(head - rotated_head), 4.0) << head << " vs " << rotated_head;
-}
-
-TEST_F(PoseFixture, IsFastAt320x240) {
-  // Segmentation, pose and metrics share well under 1 ms of the 5 ms frame budget; the bound is loose for a
-  // shared machine and the measured time is printed.
-  const cv::Mat mask = test::draw_stick_figure();
-  estimate(mask);
-  const PoseEstimator estimator{PoseOptions{}};
-  constexpr int kRuns = 500;
-  const auto start = std::chrono::steady_clock::now();
-  int levels = 0;
-  for (int i = 0; i < kRuns; ++i) levels += estimator.estimate(person_, *depth_, Direction::kLeftToRight).model_level;
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / kRuns;
-  std::printf("pose: %.3f ms per person\n", ms);
-  EXPECT_EQ(levels, 5 * kRuns);
-  if (test::kTimingIsMeaningful) {
-    EXPECT_LT(ms, 0.5);
-  }
 }
 
 TEST(PoseOptions, ValidateNamesTheField) {

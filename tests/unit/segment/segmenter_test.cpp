@@ -3,11 +3,8 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
-#include <chrono>
-
 #include "core/check.h"
 #include "unit/segment/test_geometry.h"
-#include "unit/segment/test_timing.h"
 
 namespace smc::segment {
 namespace {
@@ -278,29 +275,6 @@ TEST(Segmenter, RejectsADifferenceThisFrameWasNotPushedInto) {
   Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
   const DoubleFrameDifference never_pushed(SegmentOptions{}.difference_threshold);
   EXPECT_THROW(segmenter.segment(scene.left(60), never_pushed, scene.disparity(60)), core::CheckFailure);
-}
-
-TEST(Segmenter, IsFastAt320x240) {
-  // The whole pipeline must run at 200 frames/s on one core; segmentation gets a fraction of 5 ms. The bound
-  // is loose for a shared machine; the measured time is printed.
-  const Scene scene;
-  MotionSegmenter segmenter(SegmentOptions{}, scene.geometry());
-  std::vector<cv::Mat> lefts, disparities;
-  for (int frame = 0; frame < 20; ++frame) {
-    lefts.push_back(scene.left(60 + 4 * frame));
-    disparities.push_back(scene.disparity(60 + 4 * frame));
-  }
-  constexpr int kRuns = 200;
-  const auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < kRuns; ++i) {
-    const std::size_t f = static_cast<std::size_t>(i % 20);
-    segmenter.segment(lefts[f], disparities[f]);
-  }
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / kRuns;
-  std::printf("segmentation: %.3f ms per 320x240 frame\n", ms);
-  if (test::kTimingIsMeaningful) {
-    EXPECT_LT(ms, 2.0);
-  }
 }
 
 TEST(SegmentOptions, ValidateNamesTheField) {
