@@ -23,6 +23,12 @@ constexpr double kFrontShoulderHalfRatio = 0.145;   // neck to the silhouette ed
 constexpr double kRaisedHandAboveNeckRatio = 0.06;
 constexpr double kRaisedHandReachRatio = 0.45;
 constexpr double kMinRaisedArmAreaRatio = 0.0012;
+// An arm held out sideways, its hand between that part and the hands' band: the outermost pixel of those rows
+// when it lies this far beside the body's axis (body heights; the shoulders' edge seen from the front lies at
+// 0.145, fattened by a few pixels) and this much farther out than the band's outermost pixel (the SAD
+// fattening beside a near person's shoulder reaches as far out lower down too).
+constexpr double kHeldOutArmRatio = 0.25;
+constexpr double kHeldOutBeyondBandRatio = 0.1;
 // The hands' left/right (left_hand_leads): the shoulder joints are 0.21 body heights apart and the hip joints
 // 0.1 (synth/body_model.h), so the shoulders' offset is 2.1 times the hips'; the hands' forward separation is
 // a fraction of the feet's (fitted at 0.5 on the synthetic walks: the swing lags the stride and the feet's
@@ -196,7 +202,7 @@ template <typename Visit>
 void for_each_pixel_between(const cv::Mat& mask, const cv::Point2d& neck, const cv::Point2d& up,
                             const cv::Point2d& axis_across, double from_px, double to_px, Visit visit) {
   // The rows the part can cover (the axis leans at most ~25 degrees).
-  const int first_row = std::max(0, static_cast<int>(std::floor(neck.y + 0.85 * from_px)) - 1);
+  const int first_row = std::max(0, static_cast<int>(std::floor(neck.y + (from_px < 0.0 ? 1.15 : 0.85) * from_px)) - 1);
   const int last_row = std::min(mask.rows - 1, static_cast<int>(std::ceil(neck.y + to_px)) + 1);
   for (int y = first_row; y <= last_row; ++y) {
     const unsigned char* row = mask.ptr<unsigned char>(y);
@@ -240,6 +246,38 @@ HandBand scan_hand_band(const cv::Mat& mask, const cv::Point2d& neck, const cv::
   return band;
 }
 
+// The end of an arm held out sideways on each side, where there is one: the outermost pixel's distance beside
+// the axis, at the middle along the body of the pixels within the edge's raggedness of it, in the rows from the
+// raised arms' part down to the hands' band, when that lies beyond kHeldOutArmRatio of the height and
+// kHeldOutBeyondBandRatio beyond band_outermost.
+std::array<std::optional<cv::Point2d>, 2> held_out_hands(const cv::Mat& mask, const cv::Point2d& neck,
+                                                         const cv::Point2d& waist, const cv::Point2d& up,
+                                                         double height_px, const std::array<double, 2>& band_outermost,
+                                                         const LimbOptions& options) {
+  const cv::Point2d axis_across = axis_across_of(neck, waist, up);
+  const double from_px = -kRaisedHandAboveNeckRatio * height_px, to_px = options.hand_top_ratio * height_px;
+  std::array<double, 2> outermost{};
+  for_each_pixel_between(mask, neck, up, axis_across, from_px, to_px, [&outermost](const BandPixel& px) {
+    outermost[px.side] = std::max(outermost[px.side], px.beside);
+  });
+  std::array<double, 2> sum_below{};
+  std::array<int, 2> count{};
+  for_each_pixel_between(mask, neck, up, axis_across, from_px, to_px, [&](const BandPixel& px) {
+    if (px.beside < outermost[px.side] - options.hand_edge_tolerance_px) return;
+    sum_below[px.side] += px.below;
+    ++count[px.side];
+  });
+  std::array<std::optional<cv::Point2d>, 2> ends;
+  for (std::size_t side = 0; side < 2; ++side) {
+    const bool held_out = outermost[side] >= kHeldOutArmRatio * height_px &&
+                          outermost[side] >= band_outermost[side] + kHeldOutBeyondBandRatio * height_px;
+    if (count[side] == 0 || !held_out) continue;
+    const cv::Point2d outward = side == 0 ? -axis_across : axis_across;
+    ends[side] = neck - up * (sum_below[side] / count[side]) + outward * outermost[side];
+  }
+  return ends;
+}
+
 }  // namespace
 
 std::optional<std::array<cv::Point2d, 2>> find_hands(const cv::Mat& mask, const cv::Point2d& neck,
@@ -257,11 +295,15 @@ std::optional<std::array<cv::Point2d, 2>> find_hands(const cv::Mat& mask, const 
   const double inset_px = hand_half_px + fattening_share * options.edge_fattening_px;
   const double lift_px = side_share * options.hand_side_lift_share * options.edge_fattening_px;
   const std::array<std::optional<cv::Point2d>, 2> raised = raised_hands(mask, neck, head, up, height_px, inset_px);
+  const std::array<std::optional<cv::Point2d>, 2> held_out =
+      held_out_hands(mask, neck, waist, up, height_px, band.outermost, options);
   std::array<cv::Point2d, 2> hands;
   for (std::size_t side = 0; side < 2; ++side) {
     const cv::Point2d outward = side == 0 ? band.outward_of_first : -band.outward_of_first;
     if (raised[side]) {
       hands[side] = *raised[side];
+    } else if (held_out[side]) {
+      hands[side] = *held_out[side] - outward * inset_px;  // in from the arm's end onto the hand's centre
     } else if (band.tip[side] && band.outermost[side] >= options.min_hand_reach_ratio * height_px) {
       // The lowest outer pixel moved out to the outermost distance, then in onto the hand's centre.
       const BandPixel& tip = *band.tip[side];

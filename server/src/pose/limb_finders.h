@@ -16,7 +16,8 @@
 //   edge-on hand fattens less) and, seen from the side, up by part of it; an edge within the trunk's own half
 //   width is the trunk's, the hand being over or behind it: half way to the axis. A hand raised above the
 //   shoulders is the highest pixel of its own piece of the silhouette there (apart from the head's), moved down
-//   the arm onto the hand's centre.
+//   the arm onto the hand's centre; a hand held out sideways between there and the band is the end of the arm
+//   (the outermost pixels of those rows, well beyond the shoulders and the band's edge), moved in onto its centre.
 // Left and right follow the level-5 labels: knees those of their feet, shoulders those of the hips; hands where
 // the arm model puts them: out on the person's side by the shoulders' separation (read from the hips' order and
 // the heading) and forward with the other side's foot (the arm swings with the opposite leg), which decides seen

@@ -28,7 +28,8 @@ constexpr double kHeadWindowRatio = 0.06;       // half width of the head search
 constexpr double kSideDepthRadiusRatio = 0.04;  // ROI radius of the left/right depth comparison
 constexpr double kFootDepthRaiseRatio = 0.12;   // feet: depth compared on the shin, this far above the foot
 constexpr double kMinHalfWidthPx = 1.0;
-constexpr double kCrownWindowRatio = 0.12;  // half width (body heights) around the centroid's column for the crown
+constexpr double kCrownWindowRatio = 0.12;    // half width (body heights) around the centroid's column for the crown
+constexpr double kCrownAboveTopRatio = 0.04;  // a crown this far (body heights) above the head march's end wins
 constexpr double kMaxLeanRad = 25.0 * CV_PI / 180.0;  // an axis farther from vertical is pulled by the arms
 constexpr double kConfidenceDirect = 1.0, kConfidenceRoi = 0.8, kConfidenceBody = 0.5, kConfidenceNoDepth = 0.25;
 
@@ -42,6 +43,7 @@ struct Body {
   BodyRegions regions;
   cv::Point2d com;    // where the head, feet and limb searches start
   cv::Point2d waist;  // the reported waist; the hips lie on its row
+  cv::Point2d crown;  // the top of the head: the highest row near the centroid's column, its pixels' middle
   core::PrincipalAxis axis;
   AxisExtent extent;
   double height_px = 0;  // extent along the principal axis (level 1: the box height)
@@ -49,16 +51,24 @@ struct Body {
 
 int box_bottom(const cv::Rect& r) { return r.y + r.height - 1; }
 
-// The silhouette's highest row within half_width columns of centre_x: the crown, not a hand raised beside it.
-int crown_row(const cv::Mat& mask, const cv::Rect& bbox, double centre_x, double half_width) {
+// The silhouette's highest row within half_width columns of centre_x, at the middle of its pixels there: the
+// crown, not a hand raised beside the head.
+cv::Point2d crown_point(const cv::Mat& mask, const cv::Rect& bbox, double centre_x, double half_width) {
   const int first = std::max(bbox.x, static_cast<int>(std::floor(centre_x - half_width)));
   const int last = std::min(bbox.x + bbox.width - 1, static_cast<int>(std::ceil(centre_x + half_width)));
-  if (first > last) return bbox.y;
-  const cv::Rect band(first, bbox.y, last - first + 1, bbox.height);
-  for (int y = 0; y < band.height; ++y) {
-    if (cv::countNonZero(mask(band).row(y)) > 0) return band.y + y;
+  if (first > last) return {centre_x, static_cast<double>(bbox.y)};
+  for (int y = bbox.y; y < bbox.y + bbox.height; ++y) {
+    const unsigned char* row = mask.ptr<unsigned char>(y);
+    double sum_x = 0;
+    int count = 0;
+    for (int x = first; x <= last; ++x) {
+      if (row[x] == 0) continue;
+      sum_x += x;
+      ++count;
+    }
+    if (count > 0) return {sum_x / count, static_cast<double>(y)};
   }
-  return bbox.y;
+  return {centre_x, static_cast<double>(bbox.y)};
 }
 
 // The upward unit vector of an axis angle, when it lies within kMaxLeanRad of the image vertical.
@@ -136,11 +146,15 @@ std::optional<cv::Point2d> find_head(const Body& body, const PoseOptions& option
       march_to_edge(body.mask, body.com, up, std::max(kMinHeadGapPx, kHeadGapRatio * body.height_px),
                     kHeadStartRatio * body.height_px);
   if (!top || body.com.y - top->y < kMinHeadRiseRatio * body.height_px) return std::nullopt;
+  // SAD fattening into a plain background beside a near person's shoulder tilts the upper body's axis toward
+  // it, and the march ends on that hump, below the head: then the head is found from the crown instead (the
+  // head's error on walk-away, seeds 201-203, 4.77 -> 2.2 px).
+  const cv::Point2d start = top->y - body.crown.y > kCrownAboveTopRatio * body.height_px ? body.crown : *top;
   // Report: "a pre-specified value subtracted"; proportional to the body height, so right at any distance.
-  const cv::Point2d offset = *top - up * (options.head_offset_ratio * body.height_px);
+  const cv::Point2d offset = start - up * (options.head_offset_ratio * body.height_px);
   if (options.head_blob_weight > 0) {
     if (const std::optional<cv::Point2d> centre =
-            head_blob_centre(body.mask, *top, body.height_px, 2.0 * options.head_offset_ratio)) {
+            head_blob_centre(body.mask, start, body.height_px, 2.0 * options.head_offset_ratio)) {
       return *centre * options.head_blob_weight + offset * (1.0 - options.head_blob_weight);
     }
   }
@@ -319,7 +333,7 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   const bool feet_restored = !person.feet_mask.empty() && person.feet_mask.size() == person.mask.size();
   const cv::Mat& feet_mask = feet_restored ? person.feet_mask : person.mask;
   const cv::Rect feet_bbox = feet_restored ? person.feet_bbox & cv::Rect(0, 0, feet_mask.cols, feet_mask.rows) : bbox;
-  Body body{person.mask, feet_mask, feet_bbox, body_regions(person.mask, bbox), {}, {}, {}, {}, 0};
+  Body body{person.mask, feet_mask, feet_bbox, body_regions(person.mask, bbox), {}, {}, {}, {}, {}, 0};
   if (body.regions.whole.area_px <= 0) return skeleton;
   body.com = body.regions.whole.centroid;  // the waist (report 3.4, "Centre of Mass")
   body.waist = body.com;
@@ -357,11 +371,11 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
       const double offset_ratio = lateral ? options_.waist_offset_ratio : 0.0;
       body.com += body_up({&lower, &body.axis}, options_.min_elongation) * (offset_ratio * body.height_px);
       body.waist = body.com;
+      body.crown = crown_point(person.mask, bbox, body.regions.whole.centroid.x, kCrownWindowRatio * body.height_px);
       if (options_.waist_height_ratio > 0) {
         // The centroid's height depends on the view (spread legs pull it down from the side) and on how much of
         // a far walker's lower legs the floor removal took; the crown and the restored soles do not.
-        const int crown = crown_row(person.mask, bbox, body.regions.whole.centroid.x, kCrownWindowRatio * bbox.height);
-        body.waist.y = crown + options_.waist_height_ratio * (box_bottom(feet_bbox) - crown);
+        body.waist.y = body.crown.y + options_.waist_height_ratio * (box_bottom(feet_bbox) - body.crown.y);
       }
       set(Keypoint::kWaist, body.waist);
       level = 2;

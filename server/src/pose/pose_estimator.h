@@ -28,7 +28,9 @@ struct PoseOptions {
   // of mass; from the hip joints (where the raised waist is) the shoulders' midpoint lies at about 70 %
   // (anthropometric ratios: hip 0.53, shoulder 0.81, head centre 0.935 of the height).
   double neck_ratio = 0.70;
-  double head_offset_ratio = 0.065;  // head centre below the silhouette top, fraction of the body height
+  // Head centre below the silhouette's top (the crown or the head march's end), fraction of the body height:
+  // 0.072 measured best of 0.065-0.08 on seeds 201-203 (at 0.08 stand-wave's waving hand was lost more often).
+  double head_offset_ratio = 0.072;
   // Weight of the centroid of the silhouette's top blob (two head offsets high) against the top minus the
   // offset: the blob follows the head where the principal axis leaves it at its side.
   double head_blob_weight = 0.5;

@@ -223,10 +223,14 @@ TEST(LimbFinders, AnArmHeldOutDoesNotMoveItsShoulder) {
   ASSERT_TRUE(shoulders.has_value());
   EXPECT_NEAR((*shoulders)[0].x, f.neck.x - f.shoulder_half, 1.5);  // takes the other side's width
   EXPECT_NEAR((*shoulders)[1].x, f.neck.x + f.shoulder_half, 1.5);
-  // The held-out hand is the farthest pixel on its side only when it lies in the hands' band: here it is at
-  // shoulder height, so the band finds the end of the arm's drop instead; the other hand is unaffected.
+  // The held-out hand, at shoulder height above the hands' band, is the arm's end moved in onto the hand's
+  // centre (the drawn hand's outer pixel lies 5 px out, the inset is 0.025 H and half the fattening, 6.75 px);
+  // the other hand is unaffected.
   const auto hands = find_hands(mask, f.neck, f.waist, f.head, {0, -1}, kHeight, 0.0, LimbOptions{});
   ASSERT_TRUE(hands.has_value());
+  const cv::Point2d held_hand = f.neck - cv::Point2d(f.shoulder_half + 55, 0);
+  EXPECT_NEAR((*hands)[0].x, held_hand.x + 1.75, 1.0) << (*hands)[0];
+  EXPECT_NEAR((*hands)[0].y, held_hand.y, 1.5) << (*hands)[0];
   expect_hanging_hand((*hands)[1], f.hand_left);
 }
 

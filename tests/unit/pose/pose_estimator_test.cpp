@@ -87,7 +87,7 @@ TEST_F(PoseFixture, HeadOfAStickFigureIsNearTheHeadCentre) {
   const test::StickFigure figure;
   const core::Skeleton s = estimate(test::draw_stick_figure(figure));
   ASSERT_GE(s.model_level, 3);
-  // The top is found exactly; the centre is top + head_offset_ratio * body height (0.065 * 162 = 10.5 px
+  // The top is found exactly; the centre is top + head_offset_ratio * body height (0.072 * 162 = 11.7 px
   // against the drawn head's 12 px semi-axis).
   EXPECT_NEAR(s[Keypoint::kHead].pixel.x, figure.head_centre.x, 1.0);
   EXPECT_NEAR(s[Keypoint::kHead].pixel.y, figure.head_centre.y, 2.5);
@@ -99,6 +99,18 @@ TEST_F(PoseFixture, HeadOfAStickFigureIsNearTheHeadCentre) {
   const cv::Moments m = cv::moments(mask, true);
   const cv::Point2d centre(m.m10 / m.m00, m.m01 / m.m00), head = r[Keypoint::kHead].pixel;
   EXPECT_LT(cv::norm(r[Keypoint::kNeck].pixel - (centre + 0.75 * (head - centre))), 1e-6);
+}
+
+TEST_F(PoseFixture, HeadIsFoundFromTheCrownBesideAFattenedShoulder) {
+  // SAD fattening into a plain background beside a near person's shoulder: a hump up to 12 px below the head's
+  // top tilts the upper body's axis toward it. The head is still the blob under the crown.
+  const test::StickFigure figure;
+  cv::Mat mask = test::draw_stick_figure(figure);
+  cv::rectangle(mask, cv::Rect(168, 50, 30, 82), cv::Scalar(255), cv::FILLED);
+  const core::Skeleton s = estimate(mask);
+  ASSERT_GE(s.model_level, 3);
+  EXPECT_NEAR(s[Keypoint::kHead].pixel.x, figure.head_centre.x, 1.5);
+  EXPECT_NEAR(s[Keypoint::kHead].pixel.y, figure.head_centre.y, 2.5);
 }
 
 TEST_F(PoseFixture, WaistIsTheCentreOfMass) {
