@@ -72,6 +72,7 @@ struct BandPixel {
 std::vector<std::string> LimbOptions::validate() const {
   core::Validator v("pose.limbs");
   v.in_range("knee_height_ratio", knee_height_ratio, 0.1, 0.5);
+  v.in_range("knee_height_ratio_walking", knee_height_ratio_walking, 0.1, 0.5);
   v.in_range("max_leg_width_ratio", max_leg_width_ratio, 0.02, 0.3);
   v.in_range("knee_inset_ratio", knee_inset_ratio, 0.0, 0.1);
   v.in_range("edge_fattening_px", edge_fattening_px, 0.0, 20.0);
@@ -351,10 +352,12 @@ std::optional<Limbs> find_limbs(const cv::Mat& mask, const LimbInputs& in, const
   const cv::Rect box = cv::boundingRect(mask);
   if (box.empty()) return std::nullopt;
   const double bottom_y = box.y + box.height - 1;
+  LimbOptions knee_options = options;
+  if (in.heading) knee_options.knee_height_ratio = options.knee_height_ratio_walking;
   Limbs limbs;
   for (std::size_t side = 0; side < 2; ++side) {
     const std::optional<cv::Point2d> knee =
-        find_knee(mask, in.hips[side], in.feet[side], bottom_y, up, in.height_px, options);
+        find_knee(mask, in.hips[side], in.feet[side], bottom_y, up, in.height_px, knee_options);
     if (!knee) return std::nullopt;
     limbs.knees[side] = *knee;
   }

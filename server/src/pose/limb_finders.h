@@ -2,7 +2,8 @@
 // knees, shoulders and hands"), found on the silhouette mask from the level-5 joints with the same kind of
 // constraints as report 3.4 (image y grows downward; "across" is the body's up direction turned by 90 degrees):
 // - knees: at knee_height_ratio of the body's height above the silhouette's lowest row (the knee joint lies at
-//   0.285 of the height standing and a little higher with the knee bent), where the line from the leg's hip to
+//   0.285 of the height standing and a little higher with the knee bent: knee_height_ratio_walking once the
+//   person has a heading), where the line from the leg's hip to
 //   its foot crosses that height, moved onto the medial line of the leg's silhouette run across the body there,
 //   or inside the run's nearer edge (by the edge's fattening and knee_inset_ratio) when both legs form one wide run;
 // - shoulders: at the neck's height, the silhouette's edges on either side moved inward by the shoulder's
@@ -35,7 +36,11 @@
 namespace smc::pose {
 
 struct LimbOptions {
-  double knee_height_ratio = 0.29;    // knee above the lowest row, body heights
+  double knee_height_ratio = 0.29;  // knee above the lowest row, body heights
+  // The same walking (with a heading): the swinging knee is bent and the crown lower. At 0.29 the knees were
+  // 1.5-3.6 px low on every walk; 0.31 (of 0.29-0.32, on seeds 201-203) took their error from 5.15 to 4.26 px
+  // there, 4.69 -> 4.16 on seeds 301-308; standing, 0.31 put them 1.2 px farther off than 0.29.
+  double knee_height_ratio_walking = 0.31;
   double max_leg_width_ratio = 0.11;  // a wider run across the knee height holds both legs, body heights
   // Knee centre inside a two-leg run's edge beyond the edge's fattening, body heights (fitted on the synthetic
   // scenarios at 320x240 and 640x480; the knee's half width is about 0.03).

@@ -115,6 +115,23 @@ TEST(LimbFinders, FrontViewFindsEveryLimbJointWhereItWasDrawn) {
   expect_hanging_hand(limbs->hands[1], f.hand_right);
 }
 
+TEST(LimbFinders, AWalkersKneesSitAtTheWalkingShareOfTheHeight) {
+  // With a heading the knees lie knee_height_ratio_walking (0.31) of the height above the lowest row, not 0.29.
+  const FrontFigure f;
+  const cv::Mat mask = draw(f);
+  LimbInputs walking = inputs_of(f);
+  walking.heading = cv::Point2d(0.0, -1.0);  // toward the camera
+  const std::optional<Limbs> standing = find_limbs(mask, inputs_of(f), LimbOptions{});
+  const std::optional<Limbs> walker = find_limbs(mask, walking, LimbOptions{});
+  ASSERT_TRUE(standing.has_value());
+  ASSERT_TRUE(walker.has_value());
+  const cv::Rect box = cv::boundingRect(mask);
+  for (std::size_t side = 0; side < 2; ++side) {
+    EXPECT_NEAR(walker->knees[side].y, box.y + box.height - 1 - 0.31 * kHeight, 1.0) << side;
+    EXPECT_NEAR(standing->knees[side].y - walker->knees[side].y, 0.02 * kHeight, 0.5) << side;
+  }
+}
+
 TEST(LimbFinders, LabelsFollowTheHipsFromBehind) {
   FrontFigure f;  // the same silhouette seen from behind: the person's left is at image left
   std::swap(f.hip_left, f.hip_right);
