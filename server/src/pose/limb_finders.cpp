@@ -202,7 +202,8 @@ struct HandBand {
 template <typename Visit>
 void for_each_pixel_between(const cv::Mat& mask, const cv::Point2d& neck, const cv::Point2d& up,
                             const cv::Point2d& axis_across, double from_px, double to_px, Visit visit) {
-  // The rows the part can cover (the axis leans at most ~25 degrees).
+  // The rows the part can cover (the axis leans at most ~25 degrees; a part starting above the neck reaches up
+  // by more than its distance along the axis, one below it by less).
   const int first_row = std::max(0, static_cast<int>(std::floor(neck.y + (from_px < 0.0 ? 1.15 : 0.85) * from_px)) - 1);
   const int last_row = std::min(mask.rows - 1, static_cast<int>(std::ceil(neck.y + to_px)) + 1);
   for (int y = first_row; y <= last_row; ++y) {
