@@ -145,11 +145,14 @@ std::optional<cv::Point2d> find_head(const Body& body, const PoseOptions& option
   const std::optional<cv::Point2d> top =
       march_to_edge(body.mask, body.com, up, std::max(kMinHeadGapPx, kHeadGapRatio * body.height_px),
                     kHeadStartRatio * body.height_px);
-  if (!top || body.com.y - top->y < kMinHeadRiseRatio * body.height_px) return std::nullopt;
   // SAD fattening into a plain background beside a near person's shoulder tilts the upper body's axis toward
   // it, and the march ends on that hump, below the head: then the head is found from the crown instead (the
   // head's error on walk-away, seeds 201-203, 4.77 -> 2.2 px).
+  // The head must rise above the centre of mass from where it is searched: a march ended low on the hump no
+  // longer drops a head the crown finds (walk-toward's detection 94.5 -> 96.3 % on seeds 201-203).
+  if (!top) return std::nullopt;
   const cv::Point2d start = top->y - body.crown.y > kCrownAboveTopRatio * body.height_px ? body.crown : *top;
+  if (body.com.y - start.y < kMinHeadRiseRatio * body.height_px) return std::nullopt;
   // Report: "a pre-specified value subtracted"; proportional to the body height, so right at any distance.
   const cv::Point2d offset = start - up * (options.head_offset_ratio * body.height_px);
   if (options.head_blob_weight > 0) {
