@@ -189,11 +189,14 @@ std::array<std::optional<cv::Point2d>, 2> raised_hands(const cv::Mat& mask, cons
 
 namespace {
 
-// The hands' band on either side of the body's axis: the outermost distance from the axis and the hand's end.
+// A band of rows on either side of the body's axis: the outermost distance from the axis, and of the pixels
+// within the edge's raggedness of it the lowest (a hand's end) and their mean distance below the neck.
 struct HandBand {
   cv::Point2d outward_of_first;  // unit direction away from the axis on the -across side
   std::array<double, 2> outermost{};
   std::array<std::optional<BandPixel>, 2> tip;
+  std::array<double, 2> outer_below_sum{};
+  std::array<int, 2> outer_count{};
 };
 
 // Calls visit(pixel) for every silhouette pixel from from_px to to_px below the neck, with its distance beside
@@ -228,12 +231,12 @@ cv::Point2d axis_across_of(const cv::Point2d& neck, const cv::Point2d& waist, co
   return axis_across.dot(across_of(up)) < 0.0 ? -axis_across : axis_across;
 }
 
+// The rows from from_px to to_px below the neck (negative: above it).
 HandBand scan_hand_band(const cv::Mat& mask, const cv::Point2d& neck, const cv::Point2d& waist, const cv::Point2d& up,
-                        double height_px, const LimbOptions& options) {
+                        double from_px, double to_px, const LimbOptions& options) {
   const cv::Point2d axis_across = axis_across_of(neck, waist, up);
   HandBand band;
   band.outward_of_first = -axis_across;
-  const double from_px = options.hand_top_ratio * height_px, to_px = options.hand_bottom_ratio * height_px;
   for_each_pixel_between(mask, neck, up, axis_across, from_px, to_px, [&band](const BandPixel& px) {
     band.outermost[px.side] = std::max(band.outermost[px.side], px.beside);
   });
@@ -242,40 +245,29 @@ HandBand scan_hand_band(const cv::Mat& mask, const cv::Point2d& neck, const cv::
   // from the elbow down; the hand is the arm's lowest part).
   for_each_pixel_between(mask, neck, up, axis_across, from_px, to_px, [&band, &options](const BandPixel& px) {
     const std::optional<BandPixel>& best = band.tip[px.side];
-    const bool outer = px.beside >= band.outermost[px.side] - options.hand_edge_tolerance_px;
-    if (outer && (!best || px.below > best->below)) band.tip[px.side] = px;
+    if (px.beside < band.outermost[px.side] - options.hand_edge_tolerance_px) return;
+    if (!best || px.below > best->below) band.tip[px.side] = px;
+    band.outer_below_sum[px.side] += px.below;
+    ++band.outer_count[px.side];
   });
   return band;
 }
 
-// The end of an arm held out sideways on each side, where there is one: the outermost pixel's distance beside
-// the axis, at the middle along the body of the pixels within the edge's raggedness of it, in the rows from the
-// raised arms' part down to the hands' band, when that lies beyond kHeldOutArmRatio of the height and
-// kHeldOutBeyondBandRatio beyond band_outermost.
-std::array<std::optional<cv::Point2d>, 2> held_out_hands(const cv::Mat& mask, const cv::Point2d& neck,
-                                                         const cv::Point2d& waist, const cv::Point2d& up,
-                                                         double height_px, const std::array<double, 2>& band_outermost,
-                                                         const LimbOptions& options) {
-  const cv::Point2d axis_across = axis_across_of(neck, waist, up);
-  const double from_px = -kRaisedHandAboveNeckRatio * height_px, to_px = options.hand_top_ratio * height_px;
-  std::array<double, 2> outermost{};
-  for_each_pixel_between(mask, neck, up, axis_across, from_px, to_px, [&outermost](const BandPixel& px) {
-    outermost[px.side] = std::max(outermost[px.side], px.beside);
-  });
-  std::array<double, 2> sum_below{};
-  std::array<int, 2> count{};
-  for_each_pixel_between(mask, neck, up, axis_across, from_px, to_px, [&](const BandPixel& px) {
-    if (px.beside < outermost[px.side] - options.hand_edge_tolerance_px) return;
-    sum_below[px.side] += px.below;
-    ++count[px.side];
-  });
+// The end of an arm held out sideways on each side, where there is one: in the rows from the raised arms' part
+// down to the hands' band (`arms`), the outermost pixel's distance beside the axis, at the mean height of the
+// pixels within the edge's raggedness of it, when that lies beyond kHeldOutArmRatio of the height and
+// kHeldOutBeyondBandRatio beyond the hands' band's own outermost pixel.
+std::array<std::optional<cv::Point2d>, 2> held_out_hands(const HandBand& arms, const HandBand& band,
+                                                         const cv::Point2d& neck, const cv::Point2d& up,
+                                                         double height_px) {
   std::array<std::optional<cv::Point2d>, 2> ends;
   for (std::size_t side = 0; side < 2; ++side) {
-    const bool held_out = outermost[side] >= kHeldOutArmRatio * height_px &&
-                          outermost[side] >= band_outermost[side] + kHeldOutBeyondBandRatio * height_px;
-    if (count[side] == 0 || !held_out) continue;
-    const cv::Point2d outward = side == 0 ? -axis_across : axis_across;
-    ends[side] = neck - up * (sum_below[side] / count[side]) + outward * outermost[side];
+    const double outermost = arms.outermost[side];
+    const bool held_out = outermost >= kHeldOutArmRatio * height_px &&
+                          outermost >= band.outermost[side] + kHeldOutBeyondBandRatio * height_px;
+    if (arms.outer_count[side] == 0 || !held_out) continue;
+    const cv::Point2d outward = side == 0 ? arms.outward_of_first : -arms.outward_of_first;
+    ends[side] = neck - up * (arms.outer_below_sum[side] / arms.outer_count[side]) + outward * outermost;
   }
   return ends;
 }
@@ -286,7 +278,8 @@ std::optional<std::array<cv::Point2d, 2>> find_hands(const cv::Mat& mask, const 
                                                      const cv::Point2d& waist, const cv::Point2d& head,
                                                      const cv::Point2d& up, double height_px, double side_share,
                                                      const LimbOptions& options) {
-  const HandBand band = scan_hand_band(mask, neck, waist, up, height_px, options);
+  const HandBand band = scan_hand_band(mask, neck, waist, up, options.hand_top_ratio * height_px,
+                                       options.hand_bottom_ratio * height_px, options);
   // The silhouette's edge lies outside the hand by the edge's fattening, as at the knees, and so does a raised
   // hand's top (its fingertips). Seen from the front a hanging hand is edge-on, a couple of pixels thick, and the
   // SAD window over it is mostly background, so it fattens less. Seen from the side the swung hand's lowest
@@ -297,8 +290,9 @@ std::optional<std::array<cv::Point2d, 2>> find_hands(const cv::Mat& mask, const 
   const double inset_px = hand_half_px + fattening_share * options.edge_fattening_px;
   const double lift_px = side_share * options.hand_side_lift_share * options.edge_fattening_px;
   const std::array<std::optional<cv::Point2d>, 2> raised = raised_hands(mask, neck, head, up, height_px, inset_px);
-  const std::array<std::optional<cv::Point2d>, 2> held_out =
-      held_out_hands(mask, neck, waist, up, height_px, band.outermost, options);
+  const HandBand arms = scan_hand_band(mask, neck, waist, up, -kRaisedHandAboveNeckRatio * height_px,
+                                       options.hand_top_ratio * height_px, options);
+  const std::array<std::optional<cv::Point2d>, 2> held_out = held_out_hands(arms, band, neck, up, height_px);
   std::array<cv::Point2d, 2> hands;
   for (std::size_t side = 0; side < 2; ++side) {
     const cv::Point2d outward = side == 0 ? band.outward_of_first : -band.outward_of_first;
