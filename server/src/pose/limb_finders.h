@@ -3,9 +3,9 @@
 // constraints as report 3.4 (image y grows downward; "across" is the body's up direction turned by 90 degrees):
 // - knees: at knee_height_ratio of the body's height above the silhouette's lowest row (the knee joint lies at
 //   0.285 of the height standing and a little higher with the knee bent: knee_height_ratio_walking once the
-//   person has a heading), where the line from the leg's hip to
-//   its foot crosses that height, moved onto the medial line of the leg's silhouette run across the body there,
-//   or inside the run's nearer edge (by the edge's fattening and knee_inset_ratio) when both legs form one wide run;
+//   person has a heading), where the line from the leg's hip to its foot crosses that height, moved onto the
+//   medial line of the leg's silhouette run across the body there, or inside the run's nearer edge (by the
+//   edge's fattening and knee_inset_ratio) when both legs form one wide run;
 // - shoulders: at the neck's height, the silhouette's edges on either side moved inward by the shoulder's
 //   radius (a fraction of the height), and seen from the side (where those edges are the chest and the back)
 //   by the edge's fattening too; an edge farther than a front view allows is an arm held out and takes the
