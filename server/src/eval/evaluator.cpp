@@ -43,15 +43,18 @@ double person_height_px(const capture::GroundTruthRow& row) {
   return cv::norm(head.pixel - 0.5 * (left.pixel + right.pixel)) / kHeadToFeetFraction;
 }
 
-void add_match(JointAccuracy& accuracy, const core::KeypointEstimate& estimate, const capture::GroundTruthJoint& truth,
-               double height_px) {
+double position_distance_mm(const core::KeypointEstimate& estimate, const capture::GroundTruthJoint& truth) {
+  return 1000.0 * cv::norm(estimate.position_m - truth.position_m);
+}
+
+// placed: the estimate whose 3D point is scored (the pixel's estimate unless sides are ignored).
+void add_match(JointAccuracy& accuracy, const core::KeypointEstimate& estimate, const core::KeypointEstimate& placed,
+               const capture::GroundTruthJoint& truth, double height_px) {
   const double error_px = pixel_distance(estimate, truth);
   accuracy.pixel_error.add(error_px);
   if (height_px > 0) accuracy.normalised_error.add(error_px / height_px);
   if (error_px > kOutlierPx) ++accuracy.over_20px;
-  if (estimate.depth != core::DepthSource::kNone) {
-    accuracy.position_error.add(1000.0 * cv::norm(estimate.position_m - truth.position_m));
-  }
+  if (placed.depth != core::DepthSource::kNone) accuracy.position_error.add(position_distance_mm(placed, truth));
 }
 
 bool inside(const cv::Point2d& pixel, cv::Size size) {
@@ -64,21 +67,34 @@ struct FrameContext {
   double height_px = 0;  // person_height_px of the frame's truth
 };
 
-// True when the joint was emitted and scored more than kOutlierPx off.
+// True when the joint was emitted and scored more than kOutlierPx off. placed (default: estimate) is the
+// emitted joint whose 3D point is scored.
 bool score_joint(JointAccuracy& accuracy, const core::KeypointEstimate* estimate,
-                 const capture::GroundTruthJoint& truth, const FrameContext& frame) {
+                 const capture::GroundTruthJoint& truth, const FrameContext& frame,
+                 const core::KeypointEstimate* placed = nullptr) {
   const bool emitted = estimate != nullptr && estimate->found;
   if (truth.visible) {
     ++accuracy.visible;
     if (emitted) ++accuracy.detected;
   }
   if (!emitted || !inside(truth.pixel, frame.image_size)) return false;
-  add_match(accuracy, *estimate, truth, frame.height_px);
+  add_match(accuracy, *estimate, placed != nullptr ? *placed : *estimate, truth, frame.height_px);
   return pixel_distance(*estimate, truth) > kOutlierPx;
 }
 
+// The one-to-one assignment of the emitted pair (a, b) to the true pair (left, right) that fits best under
+// distance: true when b serves the left joint and a the right.
+template <typename Distance>
+bool crossed_fits_better(const core::KeypointEstimate& a, const core::KeypointEstimate& b,
+                         const capture::GroundTruthJoint& left, const capture::GroundTruthJoint& right,
+                         Distance distance) {
+  return distance(b, left) + distance(a, right) < distance(a, left) + distance(b, right);
+}
+
 // Left/right ignored (report Table 4.1 rows marked *): each visible true joint of the pair is matched to the
-// emitted joint of the pair that fits best, one to one when both are there.
+// emitted joint of the pair that fits best, one to one when both are there. The pixel error takes the best fit
+// in the image and the 3D error the best fit in space: seen from the side both hips project to nearly the same
+// pixel, so the image's fit says nothing about which is the near one.
 void score_pair_ignoring_sides(EvaluationReport& report, const Pair& pair, const core::Skeleton* skeleton,
                                const capture::GroundTruthRow& row, const FrameContext& frame) {
   const capture::GroundTruthJoint& true_left = truth_of(row, pair.left);
@@ -89,21 +105,23 @@ void score_pair_ignoring_sides(EvaluationReport& report, const Pair& pair, const
       skeleton != nullptr && (*skeleton)[pair.right].found ? &(*skeleton)[pair.right] : nullptr;
   const core::KeypointEstimate* for_left = a;
   const core::KeypointEstimate* for_right = b;
+  const core::KeypointEstimate* placed_left = a;
+  const core::KeypointEstimate* placed_right = b;
   if (a != nullptr && b != nullptr) {
-    const double straight = pixel_distance(*a, true_left) + pixel_distance(*b, true_right);
-    const double swapped = pixel_distance(*b, true_left) + pixel_distance(*a, true_right);
-    if (swapped < straight) std::swap(for_left, for_right);
-  } else if (a == nullptr) {
-    for_left = b;  // the single emitted joint serves whichever true joint is visible
-    for_right = b;
+    if (crossed_fits_better(*a, *b, true_left, true_right, pixel_distance)) std::swap(for_left, for_right);
+    if (crossed_fits_better(*a, *b, true_left, true_right, position_distance_mm)) {
+      std::swap(placed_left, placed_right);
+    }
   } else {
-    for_right = a;
+    // The single emitted joint serves whichever true joint is visible.
+    const core::KeypointEstimate* single = a != nullptr ? a : b;
+    for_left = for_right = placed_left = placed_right = single;
   }
   JointAccuracy& any = report.any_side[pair.any_name];
-  score_joint(report.joints[pair.first_name], for_left, true_left, frame);
-  score_joint(report.joints[pair.second_name], for_right, true_right, frame);
-  score_joint(any, for_left, true_left, frame);
-  score_joint(any, for_right, true_right, frame);
+  score_joint(report.joints[pair.first_name], for_left, true_left, frame, placed_left);
+  score_joint(report.joints[pair.second_name], for_right, true_right, frame, placed_right);
+  score_joint(any, for_left, true_left, frame, placed_left);
+  score_joint(any, for_right, true_right, frame, placed_right);
 }
 
 void score_swap(EvaluationReport& report, const core::Skeleton& skeleton, const capture::GroundTruthRow& row,

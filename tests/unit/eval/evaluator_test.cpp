@@ -134,6 +134,25 @@ TEST(Score, SwapRateCountsFramesWithBothFeetEmittedAndInsideTheImage) {
   EXPECT_EQ(report.to_json()["left_right_frames"].get<int>(), 4);
 }
 
+// Seen from the side both hips project to one pixel, 0.2 m apart in depth: ignoring sides, the 3D error takes the
+// assignment that fits in space, whichever the image prefers.
+TEST(Score, SidesIgnoredMatchThe3dErrorInSpace) {
+  capture::GroundTruthRow t = truth_row(0);
+  t[Keypoint::kHipLeft].pixel = {100, 100};
+  t[Keypoint::kHipLeft].position_m = {0.0, 0.0, 3.4};
+  t[Keypoint::kHipRight].pixel = {101, 100};
+  t[Keypoint::kHipRight].position_m = {0.0, 0.0, 3.6};
+  core::FrameResult r = result_frame(0, 0.0, false);
+  // Labelled left, the emitted hip at the right hip's pixel is the near one in space (and vice versa).
+  r.people.front().skeleton.model_level = 5;
+  r.people.front().skeleton[Keypoint::kHipLeft] = estimate_at({101, 100}, {0.0, 0.0, 3.41});
+  r.people.front().skeleton[Keypoint::kHipRight] = estimate_at({100, 100}, {0.0, 0.0, 3.61});
+  const EvaluationReport report = score({r}, {t}, kImage, 5);
+  EXPECT_NEAR(report.any_side.at("hip_any").pixel_error.max(), 0.0, 1e-12);
+  EXPECT_NEAR(report.any_side.at("hip_any").position_error.mean(), 10.0, 1e-9);
+  EXPECT_NEAR(report.joints.at("hip_left").position_error.mean(), 10.0, 1e-9);  // as labelled
+}
+
 TEST(Score, SwapRateIsZeroWithoutFramesToCompare) {
   const EvaluationReport report = score({}, {}, kImage, 5);
   EXPECT_EQ(report.left_right_frames, 0);
