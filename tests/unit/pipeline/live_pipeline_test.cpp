@@ -183,21 +183,43 @@ TEST(LivePipeline, StopEndsPromptlyWhileAFrameIsDueLater) {
 TEST(LivePipeline, AProcessingFailureIsReportedAndTheServerGoesOn) {
   class Throwing final : public FrameProcessor {
    public:
+    explicit Throwing(std::atomic<bool>& threw) : threw_(threw) {}
     core::FrameResult process(const core::StereoFrame& frame) override {
-      if (frame.index == 2) throw core::CheckFailure("broken invariant on frame 2");
+      if (frame.index == 2) {
+        threw_ = true;
+        throw core::CheckFailure("broken invariant on frame 2");
+      }
       return {frame.index, frame.time_s, {}, {}};
     }
     preview::PreviewSources preview_sources(ChannelSet) const override { return {}; }
+
+   private:
+    std::atomic<bool>& threw_;
   };
+  std::atomic<bool> threw{false};
   LivePipeline live(
-      std::make_unique<CountingSource>(100.0, 6), [](const Config&) { return std::make_unique<Throwing>(); }, Config{});
+      std::make_unique<CountingSource>(100.0, 6), [&threw](const Config&) { return std::make_unique<Throwing>(threw); },
+      Config{});
   std::atomic<int> published{0};
-  Subscription subscription = live.subscribe_frames([&](const LiveFrame&) { ++published; });
+  std::atomic<bool> after_failure{false}, failed_frame{false};
+  Subscription subscription = live.subscribe_frames([&](const LiveFrame& frame) {
+    ++published;
+    if (frame.result->index > 2) after_failure = true;
+    if (frame.result->index == 2) failed_frame = true;
+  });
   live.start();
   const auto start = SteadyClock::now();
   while (live.status().state != "finished" && SteadyClock::now() - start < 3s) std::this_thread::sleep_for(10ms);
   live.stop();
-  EXPECT_EQ(published.load(), 5);
+  const LiveStatus status = live.status();
+  // Every frame but the failed one is published, less those the drop-oldest queue let go on a loaded machine
+  // (frame 2 itself among them, then nothing failed).
+  EXPECT_TRUE(after_failure.load());
+  EXPECT_FALSE(failed_frame.load());
+  EXPECT_EQ(static_cast<std::uint64_t>(published.load()) + status.frames_dropped, threw.load() ? 5u : 6u);
+  if (status.frames_dropped == 0) {
+    EXPECT_TRUE(threw.load());
+  }
 }
 
 }  // namespace
