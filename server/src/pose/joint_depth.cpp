@@ -21,6 +21,11 @@ double frontal_fraction(const TrunkInputs& trunk) {
   return core::is_lateral(trunk.direction) ? 0.0 : 1.0;
 }
 
+double facing_fraction(const TrunkInputs& trunk) {
+  if (trunk.heading_xz) return std::max(0.0, -trunk.heading_xz->y);
+  return core::is_lateral(trunk.direction) ? 0.0 : 1.0;
+}
+
 double trunk_centre_offset_m(const PoseOptions& options, const TrunkInputs& trunk) {
   const double front = frontal_fraction(trunk);
   const double side = std::sqrt(std::max(0.0, 1.0 - front * front));
@@ -43,7 +48,7 @@ JointDepth::JointDepth(const PoseOptions& options, const stereo::DepthLookup& de
       // A metre of trunk spans f / z rows: the tilt's tangent in metres per row.
       const double limit = std::tan(options.max_trunk_tilt_deg * CV_PI / 180.0) *
                            geometry.depth_at_disparity(*disparity_px) / geometry.focal_px;
-      slope_m_per_px_ = std::clamp(slope, -limit, limit) * frontal_fraction(trunk);
+      slope_m_per_px_ = std::clamp(slope, -limit, limit) * facing_fraction(trunk);
     }
   }
   if (!disparity_px && trunk.person_disparity_px > 0) disparity_px = trunk.person_disparity_px;

@@ -5,10 +5,10 @@
 // disparity of the torso's interior (neck to waist, middle of each row), moved back from the surface by the
 // trunk's half depth seen from the front or half width seen from the side (the support of an ellipse along the
 // ray, blended by the heading), its depth sloping along the trunk as its upper and lower halves say (camera pitch,
-// lean); hips and shoulders then move by their half width along the person's left axis (the near side toward the
-// camera). Feet and knees take the band of their own leg above (around) them, pushed back by joint_depth_offset_m,
-// a foot also by its length ahead of the shin along the heading. Hands keep their own disparity (they swing).
-// Thread-safety: immutable after construction.
+// lean) where the camera sees the person's front; hips and shoulders then move by their half width along the person's
+// left axis (the near side toward the camera). Feet and knees take the band of their own leg above (around) them,
+// pushed back by joint_depth_offset_m, a foot also by its length ahead of the shin along the heading. Hands keep their
+// own disparity (they swing). Thread-safety: immutable after construction.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -38,6 +38,9 @@ struct TrunkInputs {
 double trunk_centre_offset_m(const PoseOptions& options, const TrunkInputs& trunk);
 // How frontal the view is: 1 seen from the front or back, 0 from the side (|heading z|, else the direction).
 double frontal_fraction(const TrunkInputs& trunk);
+// How much of the person's front the camera sees: 1 walking toward it, 0 from the side or the back (-heading z,
+// at least 0); without a heading 0 walking across, else 1 (a standing person is taken to face the camera).
+double facing_fraction(const TrunkInputs& trunk);
 
 class JointDepth {
  public:

@@ -25,6 +25,12 @@ constexpr std::size_t kHeadingFrames = 15;
 constexpr double kMinHeadingTravelM = 0.1;
 // The median step needs at least this many steps: of two, one glitch would be the median.
 constexpr std::size_t kMinHeadingSteps = 3;
+// Before that, a walk toward or away from the camera tells which way the person faces after 2 steps: the centre
+// travels this far along the depth, every step the same way (a glitch is one step, the others hardly move). Without it
+// the feet's sides are a guess (facing the camera) for a track's first 4 frames, wrong for anyone walking away.
+constexpr double kMinEarlyTravelM = 0.07;
+constexpr std::size_t kEarlySteps = 2;
+constexpr double kMinEarlyStepShare = 0.25;  // each step covers at least this share of the mean step
 // A person's first box this close to the matchable area's left or right edge (a share of that area's width) has
 // just come in: the segmentation trims a few pixels off the silhouette's edges, and a walker covers one or two
 // more between frames. At 2 px instead, walk-right-left's swap rate was 5.1 % rather than 3.4 % (synthetic seeds
@@ -162,9 +168,22 @@ std::optional<cv::Point2d> HeadingTracker::heading() const {
   return travel * (1.0 / length);
 }
 
+std::optional<cv::Point2d> HeadingTracker::early_depth_heading() const {
+  if (track_.size() < kEarlySteps + 1) return std::nullopt;
+  const double travel_z = track_.back().z - track_.front().z;
+  const double travel_x = track_.back().x - track_.front().x;
+  if (std::abs(travel_z) < kMinEarlyTravelM || std::abs(travel_z) < std::abs(travel_x)) return std::nullopt;
+  const double least_step_m = kMinEarlyStepShare * std::abs(travel_z) / static_cast<double>(track_.size() - 1);
+  for (std::size_t i = 0; i + 1 < track_.size(); ++i) {
+    if ((track_[i + 1].z - track_[i].z) * (travel_z > 0 ? 1.0 : -1.0) < least_step_m) return std::nullopt;
+  }
+  return cv::Point2d(0.0, travel_z > 0 ? 1.0 : -1.0);
+}
+
 std::optional<cv::Point2d> HeadingTracker::side_heading() const {
-  const std::optional<cv::Point2d> walked = heading();
-  return walked ? walked : assumed_;
+  if (const std::optional<cv::Point2d> walked = heading()) return walked;
+  if (const std::optional<cv::Point2d> early = early_depth_heading()) return early;
+  return assumed_;
 }
 
 void SideKeeper::reset() {

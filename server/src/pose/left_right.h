@@ -96,7 +96,11 @@ class HeadingTracker {
   void observe(const cv::Point3d& com_m);
   // The measured heading, for everything that needs to know where the person walks.
   std::optional<cv::Point2d> heading() const;
-  // The measured heading, else the assumed one: for the left/right votes only, which otherwise guess.
+  // Before a heading is measured: toward or away from the camera ((0, -1) or (0, 1)) when the centre has moved
+  // steadily along the depth over the track's first steps, for side_heading.
+  std::optional<cv::Point2d> early_depth_heading() const;
+  // The measured heading, else the early one, else the assumed one: for the left/right votes only, which
+  // otherwise guess.
   std::optional<cv::Point2d> side_heading() const;
   bool empty() const { return track_.empty(); }
   // person_box: the person's first box; matchable: where the matcher gives disparities (stereo::matchable_area).

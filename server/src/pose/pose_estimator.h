@@ -81,7 +81,9 @@ struct PoseOptions {
   double foot_band_ratio = 0.12;  // feet and knees: depth of their leg's band this long, fraction of body height
   // The trunk's depth changes along it (camera pitch, the walker's lean): the slope from the torso's upper and
   // lower halves, limited to this tilt from the image plane (0: one depth for the whole trunk). Applied in
-  // proportion to how frontal the view is: from the side the swinging arms cover the torso and the slope is noise.
+  // proportion to how much of the person's front the camera sees (pose/joint_depth.h, facing_fraction): from the
+  // side the swinging arms cover the torso and the slope is noise; from the back the shoulder blades stand out
+  // over the hollow of the lower back, and the slope put the head 42 mm too near walking away (seeds 201-203).
   double max_trunk_tilt_deg = 20.0;
   // A foot point (ankle-toe midpoint) lies ahead of its shin by this fraction of the height: its depth moves by
   // the heading's depth part (a person without a heading is taken to face the camera).

@@ -80,6 +80,12 @@ TEST_F(JointDepthTest, ATiltedTorsoSlopesTheTrunkJoints) {
   TrunkInputs side_view = trunk_;
   side_view.heading_xz = cv::Point2d(1.0, 0.0);  // from the side the slope is not used
   EXPECT_DOUBLE_EQ(JointDepth(options_, lookup, side_view).depth_slope_m_per_px(), 0.0);
+  TrunkInputs toward = trunk_;
+  toward.heading_xz = cv::Point2d(0.0, -1.0);  // seen from the front, as standing
+  EXPECT_DOUBLE_EQ(JointDepth(options_, lookup, toward).depth_slope_m_per_px(), depth.depth_slope_m_per_px());
+  TrunkInputs away = trunk_;
+  away.heading_xz = cv::Point2d(0.0, 1.0);  // nor from the back
+  EXPECT_DOUBLE_EQ(JointDepth(options_, lookup, away).depth_slope_m_per_px(), 0.0);
 }
 
 TEST_F(JointDepthTest, FeetTakeTheirShinNotTheFloor) {

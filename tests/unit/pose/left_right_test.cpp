@@ -243,6 +243,26 @@ TEST(HeadingTracker, OneGlitchedCentreIsNoHeading) {
   }
 }
 
+TEST(HeadingTracker, WalkingAwayTellsTheSidesAfterTwoSteps) {
+  // 0.045 m a frame away from the camera: after two steps the heading is not measured yet, but the side votes
+  // know the person shows the back.
+  HeadingTracker tracker;
+  for (int frame = 0; frame < 3; ++frame) tracker.observe({0.005 * (frame % 2), 1.0, 3.0 + 0.045 * frame});
+  EXPECT_FALSE(tracker.heading());
+  ASSERT_TRUE(tracker.side_heading());
+  EXPECT_DOUBLE_EQ(tracker.side_heading()->y, 1.0);
+}
+
+TEST(HeadingTracker, OneGlitchedDepthIsNoEarlyHeading) {
+  // The first centre 0.15 m nearer (a depth outlier), then standing: one step moved, the next did not.
+  HeadingTracker tracker;
+  tracker.observe({0.0, 1.0, 3.35});
+  for (int frame = 0; frame < 4; ++frame) {
+    tracker.observe({0.0, 1.0, 3.5 + 0.004 * (frame % 2)});
+    EXPECT_FALSE(tracker.side_heading()) << "frame " << frame;
+  }
+}
+
 // The matchable area of a 320x240 view for a person at disparity 8: columns 12-315.
 const cv::Rect kMatchable = stereo::matchable_area(cv::Size(320, 240), stereo::StereoOptions{}, 8.0);
 
