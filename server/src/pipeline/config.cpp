@@ -57,6 +57,7 @@ void visit_fields(pose::PoseOptions& o, Visitor&& field) {
   field("model_level", o.model_level);
   field("neck_ratio", o.neck_ratio);
   field("head_offset_ratio", o.head_offset_ratio);
+  field("crown_edge_inset_px", o.crown_edge_inset_px);
   field("head_blob_weight", o.head_blob_weight);
   field("min_elongation", o.min_elongation);
   field("min_leg_ratio", o.min_leg_ratio);

@@ -196,7 +196,7 @@ core::PersonResult FramePipeline::process_person(const segment::Silhouette& silh
                             &depth_scratch_);
   core::PersonResult person;
   // Left/right assignment uses the direction known so far; this frame's centre of mass then updates it.
-  person.skeleton = pose_.estimate(silhouette, depth, direction_.current(), &sides_);
+  person.skeleton = pose_.estimate(silhouette, depth, direction_.current(), &sides_, &artifacts_.left_grey);
   tracker_.update(person.skeleton, time_s);
   quality_.apply(person.skeleton, silhouette, artifacts_.disparity16, time_s);
   const core::KeypointEstimate& waist = person.skeleton[core::Keypoint::kWaist];

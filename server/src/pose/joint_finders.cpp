@@ -176,6 +176,39 @@ std::optional<cv::Point2d> march_to_edge(const cv::Mat& mask, const cv::Point2d&
   return last;
 }
 
+std::optional<cv::Point2d> intensity_edge_along(const cv::Mat& gray, const cv::Point2d& from, const cv::Point2d& inward,
+                                                int half_band_px, int max_inset_px, double min_step) {
+  const cv::Rect image(0, 0, gray.cols, gray.rows);
+  const cv::Point2d across(-inward.y, inward.x);
+  const auto grey = [&](const cv::Point2d& p) -> std::optional<double> {
+    const cv::Point pixel(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+    if (!image.contains(pixel)) return std::nullopt;
+    return gray.at<unsigned char>(pixel);
+  };
+  const auto step_at = [&](int inset) {
+    const cv::Point2d centre = from + inward * inset;
+    double sum = 0;
+    int count = 0;
+    for (int k = -half_band_px; k <= half_band_px; ++k) {
+      const cv::Point2d p = centre + across * k;
+      const std::optional<double> before = grey(p - inward), after = grey(p + inward);
+      if (!before || !after) continue;
+      sum += std::abs(*after - *before) / 2.0;
+      ++count;
+    }
+    return count > 0 ? sum / count : 0.0;
+  };
+  // The outermost step that stands out (a local maximum): inside the outline the hair meets the forehead.
+  double previous = step_at(-2), current = step_at(-1);
+  for (int inset = -1; inset <= max_inset_px; ++inset) {
+    const double next = step_at(inset + 1);
+    if (current >= min_step && current >= previous && current >= next) return from + inward * inset;
+    previous = current;
+    current = next;
+  }
+  return std::nullopt;
+}
+
 std::array<std::optional<cv::Point>, 2> farthest_lower_pixels(const cv::Mat& mask, const cv::Rect& bbox,
                                                               const cv::Point2d& com, int first_row) {
   std::array<std::optional<cv::Point>, 2> best;

@@ -26,6 +26,13 @@ bool near_inside(const cv::Mat& mask, const cv::Point2d& p);
 std::optional<cv::Point2d> march_to_edge(const cv::Mat& mask, const cv::Point2d& from, const cv::Point2d& direction,
                                          double max_gap_px, double max_start_px = 0.0);
 
+// The silhouette's edge lies up to the SAD window's half width outside the body (stereo fattens the foreground),
+// the image's own intensity edge does not: the point within max_inset_px of from along the unit vector inward
+// (from one pixel outside) where the grey level steps the most, the step a mean over the pixels half_band_px
+// either side across inward; nullopt when no step reaches min_step grey levels.
+std::optional<cv::Point2d> intensity_edge_along(const cv::Mat& gray, const cv::Point2d& from, const cv::Point2d& inward,
+                                                int half_band_px, int max_inset_px, double min_step);
+
 // Eq. 3.8 (index 0: x <= x_com) and 3.9 (index 1: x >= x_com) over the rows from first_row on (the lower body).
 std::array<std::optional<cv::Point>, 2> farthest_lower_pixels(const cv::Mat& mask, const cv::Rect& bbox,
                                                               const cv::Point2d& com, int first_row);

@@ -29,6 +29,8 @@ constexpr double kSideDepthRadiusRatio = 0.04;  // ROI radius of the left/right 
 constexpr double kFootDepthRaiseRatio = 0.12;   // feet: depth compared on the shin, this far above the foot
 constexpr double kMinHalfWidthPx = 1.0;
 constexpr double kCrownWindowRatio = 0.12;    // half width (body heights) around the centroid's column for the crown
+constexpr double kCrownBandRatio = 0.02;      // the crown's edge is measured this far (body heights) either side
+constexpr double kMinCrownStep = 6.0;         // grey levels: a weaker step is texture, not the head's outline
 constexpr double kCrownAboveTopRatio = 0.04;  // a crown this far (body heights) above the head march's end wins
 constexpr double kMaxLeanRad = 25.0 * CV_PI / 180.0;  // an axis farther from vertical is pulled by the arms
 constexpr double kConfidenceDirect = 1.0, kConfidenceRoi = 0.8, kConfidenceBody = 0.5, kConfidenceNoDepth = 0.25;
@@ -44,6 +46,7 @@ struct Body {
   cv::Point2d com;    // where the head, feet and limb searches start
   cv::Point2d waist;  // the reported waist; the hips lie on its row
   cv::Point2d crown;  // the top of the head: the highest row near the centroid's column, its pixels' middle
+  const cv::Mat* image = nullptr;  // the rectified left image (grey), when the caller has it
   core::PrincipalAxis axis;
   AxisExtent extent;
   double height_px = 0;  // extent along the principal axis (level 1: the box height)
@@ -137,6 +140,17 @@ std::optional<cv::Point2d> head_blob_centre(const cv::Mat& mask, const cv::Point
   return cv::Point2d(sx / n, sy / n);
 }
 
+// The silhouette's top moved inward onto the image's intensity edge (joint_finders.h, intensity_edge_along): the
+// head's outline, not the SAD window's fattening past it. On seed 306 the fattening ran 5 px above the dark hair
+// into a striped wall and the whole skeleton was 3-4.5 px high.
+cv::Point2d on_image_edge(const Body& body, const PoseOptions& options, const cv::Point2d& top,
+                          const cv::Point2d& inward) {
+  if (body.image == nullptr || options.crown_edge_inset_px <= 0) return top;
+  const int half_band_px = std::max(1, static_cast<int>(std::lround(kCrownBandRatio * body.height_px)));
+  return intensity_edge_along(*body.image, top, inward, half_band_px, options.crown_edge_inset_px, kMinCrownStep)
+      .value_or(top);
+}
+
 std::optional<cv::Point2d> find_head(const Body& body, const PoseOptions& options) {
   // Report 3.4: along the upper body's principal axis; else the legs' (arms raised), else the vertical.
   const core::PrincipalAxis upper = principal_axis(body.regions.upper);
@@ -151,7 +165,8 @@ std::optional<cv::Point2d> find_head(const Body& body, const PoseOptions& option
   // The head must rise above the centre of mass from where it is searched: a march ended low on the hump no
   // longer drops a head the crown finds (walk-toward's detection 94.5 -> 96.3 % on seeds 201-203).
   if (!top) return std::nullopt;
-  const cv::Point2d start = top->y - body.crown.y > kCrownAboveTopRatio * body.height_px ? body.crown : *top;
+  const cv::Point2d start = on_image_edge(
+      body, options, top->y - body.crown.y > kCrownAboveTopRatio * body.height_px ? body.crown : *top, -up);
   if (body.com.y - start.y < kMinHeadRiseRatio * body.height_px) return std::nullopt;
   // Report: "a pre-specified value subtracted"; proportional to the body height, so right at any distance.
   const cv::Point2d offset = start - up * (options.head_offset_ratio * body.height_px);
@@ -327,7 +342,8 @@ PoseEstimator::PoseEstimator(const PoseOptions& options) : options_(options) {
 }
 
 core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo::DepthLookup& depth,
-                                       core::Direction direction, SideKeepers* keepers) const {
+                                       core::Direction direction, SideKeepers* keepers,
+                                       const cv::Mat* left_gray) const {
   core::Skeleton skeleton;
   if (!person.found || person.mask.empty() || person.bbox.empty()) return skeleton;
   SMC_CHECK(person.mask.type() == CV_8UC1, "CV_8U silhouette mask expected");
@@ -336,7 +352,10 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   const bool feet_restored = !person.feet_mask.empty() && person.feet_mask.size() == person.mask.size();
   const cv::Mat& feet_mask = feet_restored ? person.feet_mask : person.mask;
   const cv::Rect feet_bbox = feet_restored ? person.feet_bbox & cv::Rect(0, 0, feet_mask.cols, feet_mask.rows) : bbox;
-  Body body{person.mask, feet_mask, feet_bbox, body_regions(person.mask, bbox), {}, {}, {}, {}, {}, 0};
+  Body body{person.mask, feet_mask, feet_bbox, body_regions(person.mask, bbox), {}, {}, {}, nullptr, {}, {}, 0};
+  if (left_gray != nullptr && left_gray->size() == person.mask.size() && left_gray->type() == CV_8UC1) {
+    body.image = left_gray;
+  }
   if (body.regions.whole.area_px <= 0) return skeleton;
   body.com = body.regions.whole.centroid;  // the waist (report 3.4, "Centre of Mass")
   body.waist = body.com;

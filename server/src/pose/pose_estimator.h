@@ -31,6 +31,10 @@ struct PoseOptions {
   // Head centre below the silhouette's top (the crown or the head march's end), fraction of the body height:
   // 0.072 measured best of 0.065-0.08 on seeds 201-203 (at 0.08 stand-wave's waving hand was lost more often).
   double head_offset_ratio = 0.072;
+  // The silhouette's top is moved onto the image's intensity edge within this many pixels inward (the SAD
+  // window's half width and a little more: stereo fattening runs past the head into a plain or striped
+  // background); 0 keeps the mask's top.
+  int crown_edge_inset_px = 7;
   // Weight of the centroid of the silhouette's top blob (two head offsets high) against the top minus the
   // offset: the blob follows the head where the principal axis leaves it at its side.
   double head_blob_weight = 0.5;
@@ -114,8 +118,10 @@ class PoseEstimator {
  public:
   explicit PoseEstimator(const PoseOptions& options);
   // sides: when given, keeps left and right consistent over time (left_right.h); one per tracked person.
+  // left_gray: the rectified left image the silhouette was cut from (its intensity edges refine the head);
+  // without it the mask alone is used.
   core::Skeleton estimate(const segment::Silhouette& person, stereo::DepthLookup& depth, core::Direction direction,
-                          SideKeepers* sides = nullptr) const;
+                          SideKeepers* sides = nullptr, const cv::Mat* left_gray = nullptr) const;
   const PoseOptions& options() const { return options_; }
 
  private:

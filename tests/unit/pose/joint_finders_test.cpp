@@ -8,6 +8,33 @@
 namespace smc::pose {
 namespace {
 
+// A dark-haired head below a light wall, its forehead lighter again 5 rows lower; the mask's top, fattened by
+// stereo, lies 4 rows above the hair.
+cv::Mat head_below_wall() {
+  cv::Mat gray(120, 100, CV_8UC1, cv::Scalar(200));
+  gray(cv::Rect(40, 50, 20, 70)).setTo(40);   // hair from row 50
+  gray(cv::Rect(40, 55, 20, 65)).setTo(150);  // forehead from row 55
+  return gray;
+}
+
+TEST(IntensityEdgeAlong, FindsTheOutermostStepInside) {
+  const cv::Mat gray = head_below_wall();
+  const std::optional<cv::Point2d> edge = intensity_edge_along(gray, {50, 46}, {0, 1}, 2, 7, 6.0);
+  ASSERT_TRUE(edge);
+  // The wall-to-hair step lies between rows 49 and 50; the hair-to-forehead step, as strong, is not taken.
+  EXPECT_NEAR(edge->y, 49.5, 0.5);
+  EXPECT_DOUBLE_EQ(edge->x, 50.0);
+}
+
+TEST(IntensityEdgeAlong, IsNoneWithoutAStepWithinReach) {
+  const cv::Mat gray = head_below_wall();
+  EXPECT_FALSE(intensity_edge_along(gray, {50, 30}, {0, 1}, 2, 7, 6.0));  // the wall only
+  cv::Mat faint(120, 100, CV_8UC1, cv::Scalar(100));
+  faint(cv::Rect(0, 50, 100, 70)).setTo(104);  // a step of 4 grey levels is texture
+  EXPECT_FALSE(intensity_edge_along(faint, {50, 46}, {0, 1}, 2, 7, 6.0));
+  EXPECT_FALSE(intensity_edge_along(gray, {50, 2}, {0, -1}, 2, 7, 6.0));  // leaving the image
+}
+
 TEST(FarthestLowerPixels, AreTheTipsOfAnInvertedV) {
   const cv::Point tip_left(125, 200), tip_right(195, 200);
   const cv::Mat mask = test::draw_inverted_v(tip_left, tip_right);
