@@ -36,6 +36,10 @@ export function testRecording() {
   return recording;
 }
 
+// A server prints its URL at once; under the sanitizers, next to eight other tests, its start once took more than
+// 20 s (the camera-absent test in CI), so the wait is generous: a server that never starts still fails.
+const kStartTimeoutMs = 60000;
+
 // Starts the server; resolves once it printed the URL it listens on.
 export function startServer({ listen = '127.0.0.1:0', dataDir = tempDir('data'), source, extra = [] } = {}) {
   const args = ['serve', '--source', source ?? `recording:${testRecording()}`, '--listen', listen, '--data', dataDir,
@@ -46,7 +50,7 @@ export function startServer({ listen = '127.0.0.1:0', dataDir = tempDir('data'),
   return new Promise((resolve, reject) => {
     let stdout = '';
     let started = false;
-    const timer = setTimeout(() => { child.kill('SIGKILL'); reject(new Error(`server did not start: ${stderr}`)); }, 20000);
+    const timer = setTimeout(() => { child.kill('SIGKILL'); reject(new Error(`server did not start: ${stderr}`)); }, kStartTimeoutMs);
     child.on('exit', (code) => { clearTimeout(timer); reject(new Error(`server exited ${code}: ${stderr}`)); });
     child.stdout.on('data', (chunk) => {
       stdout += chunk;
