@@ -13,17 +13,17 @@ cv::Point3d at_depth(const stereo::RectifiedGeometry& geometry, const cv::Point2
   return geometry.reproject(pixel, geometry.disparity_at_depth(depth_m));
 }
 
+// Without a heading the movement direction tells front view (or standing, taken as facing the camera) from side view.
+double view_without_heading(const TrunkInputs& trunk) { return core::is_lateral(trunk.direction) ? 0.0 : 1.0; }
+
 }  // namespace
 
 double frontal_fraction(const TrunkInputs& trunk) {
-  // Without a heading the movement direction tells front view (or standing) from side view.
-  if (trunk.heading_xz) return std::abs(trunk.heading_xz->y);
-  return core::is_lateral(trunk.direction) ? 0.0 : 1.0;
+  return trunk.heading_xz ? std::abs(trunk.heading_xz->y) : view_without_heading(trunk);
 }
 
 double facing_fraction(const TrunkInputs& trunk) {
-  if (trunk.heading_xz) return std::max(0.0, -trunk.heading_xz->y);
-  return core::is_lateral(trunk.direction) ? 0.0 : 1.0;
+  return trunk.heading_xz ? std::max(0.0, -trunk.heading_xz->y) : view_without_heading(trunk);
 }
 
 double trunk_centre_offset_m(const PoseOptions& options, const TrunkInputs& trunk) {

@@ -173,11 +173,12 @@ std::optional<cv::Point2d> HeadingTracker::early_depth_heading() const {
   const double travel_z = track_.back().z - track_.front().z;
   const double travel_x = track_.back().x - track_.front().x;
   if (std::abs(travel_z) < kMinEarlyTravelM || std::abs(travel_z) < std::abs(travel_x)) return std::nullopt;
+  const double way = travel_z > 0 ? 1.0 : -1.0;
   const double least_step_m = kMinEarlyStepShare * std::abs(travel_z) / static_cast<double>(track_.size() - 1);
   for (std::size_t i = 0; i + 1 < track_.size(); ++i) {
-    if ((track_[i + 1].z - track_[i].z) * (travel_z > 0 ? 1.0 : -1.0) < least_step_m) return std::nullopt;
+    if ((track_[i + 1].z - track_[i].z) * way < least_step_m) return std::nullopt;
   }
-  return cv::Point2d(0.0, travel_z > 0 ? 1.0 : -1.0);
+  return cv::Point2d(0.0, way);
 }
 
 std::optional<cv::Point2d> HeadingTracker::side_heading() const {
