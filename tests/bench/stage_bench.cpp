@@ -170,8 +170,8 @@ void BM_PipelineFrame(benchmark::State& state) {
   for (auto _ : state) {
     const std::size_t k = i++ % r.frames.size();
     if (k == 0) pipeline.reset();  // the sequence starts again: no jump counted as motion
-    core::FrameResult result = pipeline.process(r.frames[k]);
-    benchmark::DoNotOptimize(result.people.data());
+    std::vector<core::FrameResult> results = pipeline.process(r.frames[k]);
+    benchmark::DoNotOptimize(results.data());
     stereo_fraction += pipeline.last_times().stereo_fraction;
   }
   state.counters["stereo_fraction"] = stereo_fraction / static_cast<double>(std::max<std::size_t>(i, 1));
@@ -200,7 +200,11 @@ void BM_OverlayJpeg(benchmark::State& state) {
   const Recording& r = recording();
   pipeline::FramePipeline pipeline(pipeline::Config{}, r.calibration);
   core::FrameResult result;
-  for (int k = 0; k < 30; ++k) result = pipeline.process(r.frames[static_cast<std::size_t>(k)]);
+  for (int k = 0; k < 30; ++k) {
+    for (core::FrameResult& completed : pipeline.process(r.frames[static_cast<std::size_t>(k)])) {
+      result = std::move(completed);
+    }
+  }
   const cv::Mat left = pipeline.artifacts().left_grey.clone();
   for (auto _ : state) {
     const std::string jpeg = preview::encode_jpeg(preview::draw_overlay(left, result), 80);

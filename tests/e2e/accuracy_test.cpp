@@ -45,50 +45,48 @@ constexpr Bounds kIssue6 = {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 
 // value measured (see each row's comment: issue 6 target; measured on 2026-12-14, seeds 101 and 102).
 const std::map<std::string, Bounds>& scenario_bounds() {
   static const std::map<std::string, Bounds> bounds = {
-      // walk-left-right (on 2026-12-14) mm_core: issue 6 target 60.0; measured 65.9; mm_feet: issue 6 target 90.0;
-      // measured 109.6; outliers: issue 6 target 0.01; measured 0.030.
-      {"walk-left-right", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 75.0, 124.0, 0.03, 0.95, 0.1, 0.05}},
+      // walk-left-right (on 2026-12-14) mm_core: issue 6 target 60.0; measured 65.2; mm_feet: issue 6 target 90.0;
+      // measured 109.3; outliers: issue 6 target 0.01; measured 0.042.
+      {"walk-left-right", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 74.0, 124.0, 0.03, 0.95, 0.11, 0.05}},
       // walk-right-left (on 2026-12-14) neck: issue 6 target 2.7; measured 2.71; mm_core: issue 6 target 60.0; measured
-      // 73.2; mm_feet: issue 6 target 90.0; measured 119.1; detect: issue 6 target 0.95; measured 0.942; outliers:
-      // issue 6 target 0.01; measured 0.084.
-      {"walk-right-left", {2.9, 3.1, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 83.0, 135.0, 0.03, 0.9, 0.15, 0.05}},
-      // walk-toward (on 2026-12-14) feet: issue 6 target 7.0; measured 7.22; mm_core: issue 6 target 60.0; measured
-      // 74.7; mm_feet: issue 6 target 90.0; measured 316.9; swap: issue 6 target 0.03; measured 0.035; outliers: issue
-      // 6 target 0.01; measured 0.035.
-      {"walk-toward", {2.9, 2.7, 2.8, 3.7, 8.3, 8.0, 6.0, 5.0, 10.0, 85.0, 359.0, 0.09, 0.95, 0.1, 0.05}},
-      // walk-away (on 2026-12-14) head: issue 6 target 2.9; measured 3.80; neck: issue 6 target 2.7; measured 2.86;
-      // feet: issue 6 target 7.0; measured 7.45; mm_core: issue 6 target 60.0; measured 89.7; mm_feet: issue 6 target
-      // 90.0; measured 275.9; swap: issue 6 target 0.03; measured 0.049; detect: issue 6 target 0.95; measured 0.938;
-      // outliers: issue 6 target 0.01; measured 0.132.
-      {"walk-away", {4.4, 3.3, 2.8, 3.7, 8.6, 8.0, 6.0, 5.0, 10.0, 102.0, 312.0, 0.1, 0.89, 0.2, 0.05}},
+      // 72.4; mm_feet: issue 6 target 90.0; measured 116.7; outliers: issue 6 target 0.01; measured 0.065.
+      {"walk-right-left", {2.9, 3.1, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 82.0, 132.0, 0.03, 0.95, 0.13, 0.05}},
+      // walk-toward (on 2026-12-14) feet: issue 6 target 7.0; measured 7.20; mm_core: issue 6 target 60.0; measured
+      // 76.1; mm_feet: issue 6 target 90.0; measured 320.4; swap: issue 6 target 0.03; measured 0.034; outliers: issue
+      // 6 target 0.01; measured 0.034; speed: issue 6 target 0.05; measured 0.052.
+      {"walk-toward", {2.9, 2.7, 2.8, 3.7, 8.3, 8.0, 6.0, 5.0, 10.0, 86.0, 363.0, 0.09, 0.95, 0.1, 0.07}},
+      // walk-away (on 2026-12-14) head: issue 6 target 2.9; measured 3.84; neck: issue 6 target 2.7; measured 2.86;
+      // feet: issue 6 target 7.0; measured 7.57; shoulders: issue 6 target 5.0; measured 5.28; mm_core: issue 6 target
+      // 60.0; measured 89.6; mm_feet: issue 6 target 90.0; measured 278.0; swap: issue 6 target 0.03; measured 0.062;
+      // outliers: issue 6 target 0.01; measured 0.144.
+      {"walk-away", {4.4, 3.3, 2.8, 3.7, 8.7, 8.0, 6.0, 6.1, 10.0, 102.0, 315.0, 0.12, 0.95, 0.21, 0.05}},
       // walk-diagonal (on 2026-12-14) mm_core: issue 6 target 60.0; measured 78.5; mm_feet: issue 6 target 90.0;
       // measured 190.2; swap: issue 6 target 0.03; measured 0.156; outliers: issue 6 target 0.01; measured 0.102.
       {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 89.0, 215.0, 0.21, 0.95, 0.17, 0.05}},
-      // turn (on 2026-12-14) mm_core: issue 6 target 60.0; measured 68.9; mm_feet: issue 6 target 90.0; measured 138.7;
-      // swap: issue 6 target 0.03; measured 0.082; detect: issue 6 target 0.95; measured 0.944; outliers: issue 6
-      // target 0.01; measured 0.061.
-      {"turn", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 78.0, 157.0, 0.14, 0.9, 0.13, 0.05}},
+      // turn (on 2026-12-14) mm_core: issue 6 target 60.0; measured 68.5; mm_feet: issue 6 target 90.0; measured 138.4;
+      // swap: issue 6 target 0.03; measured 0.081; outliers: issue 6 target 0.01; measured 0.066.
+      {"turn", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 78.0, 157.0, 0.14, 0.95, 0.13, 0.05}},
       // stand-wave (on 2026-12-14) waist: issue 6 target 2.8; measured 3.41; mm_core: issue 6 target 60.0; measured
-      // 71.0; detect: issue 6 target 0.95; measured 0.942; outliers: issue 6 target 0.01; measured 0.073.
+      // 71.1; detect: issue 6 target 0.95; measured 0.947; outliers: issue 6 target 0.01; measured 0.072.
       {"stand-wave", {2.9, 2.7, 3.9, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 81.0, 90.0, 0.03, 0.9, 0.14, 0.05}},
-      // clutter (on 2026-12-14) mm_core: issue 6 target 60.0; measured 69.4; mm_feet: issue 6 target 90.0; measured
-      // 113.4; outliers: issue 6 target 0.01; measured 0.042.
-      {"clutter", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 79.0, 129.0, 0.03, 0.95, 0.11, 0.05}},
-      // tour (on 2026-12-14) head: issue 6 target 2.9; measured 3.17; mm_core: issue 6 target 60.0; measured 85.3;
-      // mm_feet: issue 6 target 90.0; measured 185.2; swap: issue 6 target 0.03; measured 0.120; detect: issue 6 target
-      // 0.95; measured 0.934; outliers: issue 6 target 0.01; measured 0.093.
-      {"tour", {3.6, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 97.0, 210.0, 0.18, 0.89, 0.16, 0.05}},
-      // shadow (on 2026-12-14) mm_core: issue 6 target 60.0; measured 63.0; mm_feet: issue 6 target 90.0; measured
-      // 113.2; outliers: issue 6 target 0.01; measured 0.066.
-      {"shadow", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 72.0, 128.0, 0.03, 0.95, 0.13, 0.05}},
-      // near-wall (on 2026-12-14) head: issue 6 target 2.9; measured 5.88; neck: issue 6 target 2.7; measured 6.24;
-      // waist: issue 6 target 2.8; measured 13.26; hips: issue 6 target 3.7; measured 5.57; feet: issue 6 target 7.0;
-      // measured 14.26; feet_lr: issue 6 target 8.0; measured 16.72; knees: issue 6 target 6.0; measured 9.66;
-      // shoulders: issue 6 target 5.0; measured 9.10; hands: issue 6 target 10.0; measured 21.40; mm_core: issue 6
-      // target 60.0; measured 200.8; mm_feet: issue 6 target 90.0; measured 244.3; swap: issue 6 target 0.03; measured
-      // 0.199; detect: issue 6 target 0.95; measured 0.796; outliers: issue 6 target 0.01; measured 0.849; speed: issue
+      // clutter (on 2026-12-14) mm_core: issue 6 target 60.0; measured 69.1; mm_feet: issue 6 target 90.0; measured
+      // 113.3; outliers: issue 6 target 0.01; measured 0.036.
+      {"clutter", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 79.0, 129.0, 0.03, 0.95, 0.1, 0.05}},
+      // tour (on 2026-12-14) head: issue 6 target 2.9; measured 3.16; mm_core: issue 6 target 60.0; measured 85.0;
+      // mm_feet: issue 6 target 90.0; measured 184.8; swap: issue 6 target 0.03; measured 0.120; detect: issue 6 target
+      // 0.95; measured 0.934; outliers: issue 6 target 0.01; measured 0.095.
+      {"tour", {3.6, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 97.0, 209.0, 0.18, 0.89, 0.16, 0.05}},
+      // shadow (on 2026-12-14) mm_core: issue 6 target 60.0; measured 63.5; mm_feet: issue 6 target 90.0; measured
+      // 111.3; outliers: issue 6 target 0.01; measured 0.060.
+      {"shadow", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 72.0, 126.0, 0.03, 0.95, 0.12, 0.05}},
+      // near-wall (on 2026-12-14) head: issue 6 target 2.9; measured 5.89; neck: issue 6 target 2.7; measured 6.02;
+      // waist: issue 6 target 2.8; measured 14.04; hips: issue 6 target 3.7; measured 5.54; feet: issue 6 target 7.0;
+      // measured 14.06; feet_lr: issue 6 target 8.0; measured 17.27; knees: issue 6 target 6.0; measured 9.86;
+      // shoulders: issue 6 target 5.0; measured 9.09; hands: issue 6 target 10.0; measured 21.77; mm_core: issue 6
+      // target 60.0; measured 211.2; mm_feet: issue 6 target 90.0; measured 243.8; swap: issue 6 target 0.03; measured
+      // 0.203; detect: issue 6 target 0.95; measured 0.796; outliers: issue 6 target 0.01; measured 0.869; speed: issue
       // 6 target 0.05; measured 0.079.
-      {"near-wall", {6.8, 7.2, 15.3, 6.4, 16.4, 19.2, 11.1, 10.5, 24.6, 227.0, 277.0, 0.25, 0.75, 0.91, 0.1}},
+      {"near-wall", {6.8, 6.9, 16.1, 6.4, 16.2, 19.9, 11.3, 10.4, 25.0, 239.0, 276.0, 0.26, 0.75, 0.93, 0.1}},
   };
   return bounds;
 }

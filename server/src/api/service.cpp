@@ -412,7 +412,7 @@ bool Service::frame_tap(const core::StereoFrame& frame) {
       pending->started.set_exception(std::current_exception());
     }
   }
-  if (raw_) tapped_ = frame;
+  if (raw_) tapped_.push_back(frame);
   return reset;
 }
 
@@ -420,8 +420,12 @@ void Service::on_frame(const pipeline::LiveFrame& frame) {
   const std::lock_guard lock(raw_mutex_);
   if (raw_stopping_) return;
   recorder_.add(frame.result);
-  if (raw_ && tapped_ && tapped_->index == frame.result->index) raw_->add(*tapped_);
-  tapped_.reset();
+  // A frame whose processing failed has no result and is not recorded: the recording holds the session's frames.
+  while (!tapped_.empty() && tapped_.front().index < frame.result->index) tapped_.pop_front();
+  if (raw_ && !tapped_.empty() && tapped_.front().index == frame.result->index) {
+    raw_->add(tapped_.front());
+    tapped_.pop_front();
+  }
 }
 
 std::optional<store::SessionInfo> Service::stop_session_recording(std::int64_t id) {
@@ -431,7 +435,7 @@ std::optional<store::SessionInfo> Service::stop_session_recording(std::int64_t i
     if (raw_ && raw_session_id_ == id) {
       raw = std::move(raw_);
       raw_stopping_ = true;  // the session and its recording end at the same frame
-      tapped_.reset();
+      tapped_.clear();
     }
   }
   const std::optional<store::SessionInfo> stopped = recorder_.stop(id);

@@ -5,6 +5,7 @@
 // Thread-safety: safe from any thread; connect() once after construction, disconnect() before destruction.
 #pragma once
 
+#include <deque>
 #include <filesystem>
 #include <functional>
 #include <future>
@@ -98,8 +99,10 @@ class Service {
   std::shared_ptr<PendingRaw> pending_raw_;
   std::unique_ptr<capture::RawRecorder> raw_;
   std::int64_t raw_session_id_ = 0;
-  std::optional<core::StereoFrame> tapped_;  // the frame being processed, while raw_ records
-  bool raw_stopping_ = false;                // a raw session is being stopped: no more frames to the recorder
+  // While raw_ records: the frames handed to processing whose results are not yet published (the first frame
+  // after a reset is published with the next).
+  std::deque<core::StereoFrame> tapped_;
+  bool raw_stopping_ = false;  // a raw session is being stopped: no more frames to the recorder
 };
 
 }  // namespace smc::api

@@ -73,6 +73,7 @@ FramePipeline::FramePipeline(const Config& config, const stereo::StereoCalibrati
       regions_(config_.segment, config_.stereo) {}
 
 void FramePipeline::reset() {
+  held_.reset();
   motion_.reset();
   segmenter_.reset();
   regions_.reset();
@@ -89,17 +90,13 @@ cv::Mat FramePipeline::grey_of(const cv::Mat& image, cv::Mat& buffer) {
   return buffer;
 }
 
-core::FrameResult FramePipeline::process(const core::StereoFrame& frame) {
+std::vector<core::FrameResult> FramePipeline::process(const core::StereoFrame& frame) {
   const cv::Size processed = rectifier_.geometry().image_size;
   const bool camera_sized = frame.left.size() == camera_size_ && frame.right.size() == camera_size_;
   if (!camera_sized && (frame.left.size() != processed || frame.right.size() != processed)) {
     throw core::InputError("frame " + std::to_string(frame.index) + " is " + size_text(frame.left.size()) +
                            " but the calibration is for " + size_text(camera_size_));
   }
-  core::FrameResult result;
-  result.index = frame.index;
-  result.time_s = frame.time_s;
-
   auto start = Clock::now();
   // Headers of the frame's own buffers where possible; none is kept past this call, so a source may reuse them.
   cv::Mat left = grey_of(frame.left, left_input_grey_), right = grey_of(frame.right, right_input_grey_);
@@ -119,6 +116,16 @@ core::FrameResult FramePipeline::process(const core::StereoFrame& frame) {
   times_.motion_ms = elapsed_ms(start);
 
   const bool regions = config_.stereo.region_of_interest && matcher_.supports_regions() && !full_disparity_requested_;
+  times_.segment_ms = 0;
+  times_.pose_ms = 0;
+  times_.metrics_ms = 0;
+  std::vector<core::FrameResult> results;
+  if (held_) {
+    // This frame's difference shows where the held frame's mover was; its disparity is still in the buffer.
+    results.push_back(segment_and_estimate(held_->left_grey, held_->index, held_->time_s, regions));
+    held_.reset();
+  }
+
   full_disparity_requested_ = false;
   times_.regions_ms = 0;
   if (regions) {
@@ -130,23 +137,47 @@ core::FrameResult FramePipeline::process(const core::StereoFrame& frame) {
   } else {
     match_full_frame(right);
   }
-  start = Clock::now();
-  const segment::SegmentationResult& segmentation =
-      segmenter_.segment(artifacts_.left_grey, motion_, artifacts_.disparity16);
+  if (!motion_.ready()) {
+    // With no motion yet nobody can be segmented (the planner matched the whole frame for the next one's seed).
+    held_ = HeldFrame{frame.index, frame.time_s, artifacts_.left_grey.clone()};
+    artifacts_.segmentation = nullptr;
+    return results;
+  }
+  results.push_back(segment_and_estimate(artifacts_.left_grey, frame.index, frame.time_s, regions));
+  return results;
+}
+
+std::optional<core::FrameResult> FramePipeline::flush() {
+  if (!held_) return std::nullopt;
+  const core::FrameResult result = empty_result(held_->index, held_->time_s);
+  held_.reset();
+  return result;
+}
+
+core::FrameResult FramePipeline::empty_result(std::int64_t index, double time_s) const {
+  core::FrameResult result;
+  result.index = index;
+  result.time_s = time_s;
+  return result;
+}
+
+core::FrameResult FramePipeline::segment_and_estimate(const cv::Mat& left_grey, std::int64_t index, double time_s,
+                                                      bool regions) {
+  core::FrameResult result = empty_result(index, time_s);
+  auto start = Clock::now();
+  const segment::SegmentationResult& segmentation = segmenter_.segment(left_grey, motion_, artifacts_.disparity16);
   artifacts_.segmentation = &segmentation;
   if (regions) regions_.observe(segmentation);
-  times_.segment_ms = elapsed_ms(start);
+  times_.segment_ms += elapsed_ms(start);
 
-  times_.pose_ms = 0;
-  times_.metrics_ms = 0;
   for (std::size_t i = 0; i < segmentation.people.size(); ++i) {
     if (!segmentation.people[i].found) continue;
-    core::PersonResult person = process_person(segmentation.people[i], frame.time_s, result.depth_stats);
+    core::PersonResult person = process_person(segmentation.people[i], left_grey, time_s, result.depth_stats);
     person.id = static_cast<int>(i);
     result.people.push_back(std::move(person));
   }
   // Results are reported in the camera's rectified pixels whatever the processing size.
-  preview::scale_pixels(result, static_cast<double>(camera_size_.width) / processed.width);
+  preview::scale_pixels(result, static_cast<double>(camera_size_.width) / rectifier_.geometry().image_size.width);
   return result;
 }
 
@@ -189,14 +220,14 @@ void FramePipeline::match_regions(const cv::Mat& right, const std::vector<cv::Re
   artifacts_.full_disparity = false;
 }
 
-core::PersonResult FramePipeline::process_person(const segment::Silhouette& silhouette, double time_s,
-                                                 core::DepthLookupStats& depth_stats) {
+core::PersonResult FramePipeline::process_person(const segment::Silhouette& silhouette, const cv::Mat& left_grey,
+                                                 double time_s, core::DepthLookupStats& depth_stats) {
   auto start = Clock::now();
   stereo::DepthLookup depth(artifacts_.disparity16, rectifier_.geometry(), config_.stereo, silhouette.mask,
                             &depth_scratch_);
   core::PersonResult person;
   // Left/right assignment uses the direction known so far; this frame's centre of mass then updates it.
-  person.skeleton = pose_.estimate(silhouette, depth, direction_.current(), &sides_, &artifacts_.left_grey);
+  person.skeleton = pose_.estimate(silhouette, depth, direction_.current(), &sides_, &left_grey);
   tracker_.update(person.skeleton, time_s);
   quality_.apply(person.skeleton, silhouette, artifacts_.disparity16, time_s);
   const core::KeypointEstimate& waist = person.skeleton[core::Keypoint::kWaist];

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/frame.h"
@@ -53,7 +54,14 @@ class FramePipeline {
   // Throws core::InputError when the configuration is invalid or the frames do not match the calibration.
   FramePipeline(const Config& config, const stereo::StereoCalibration& calibration);
 
-  core::FrameResult process(const core::StereoFrame& frame);
+  // The results this frame completes, in frame order: usually its own. The double frame difference (report
+  // eq. 2.8) shows the first frame's mover only once the second frame arrives, so the first frame after a
+  // reset is held: its call returns nothing and the next returns both.
+  std::vector<core::FrameResult> process(const core::StereoFrame& frame);
+  // The held first frame's result, if any (no next frame came, so nobody was found in it): at the end of a
+  // stream, so that every frame has its result.
+  std::optional<core::FrameResult> flush();
+  // Forgets every earlier frame; a held one is dropped.
   void reset();
   // The next process() matches the whole frame (someone watches the disparity preview), once.
   void request_full_disparity() { full_disparity_requested_ = true; }
@@ -71,8 +79,20 @@ class FramePipeline {
   static cv::Mat grey_of(const cv::Mat& image, cv::Mat& buffer);
   void match_regions(const cv::Mat& right, const std::vector<cv::Rect>& regions);
   void match_full_frame(const cv::Mat& right);
-  core::PersonResult process_person(const segment::Silhouette& person, double time_s,
+  // Segmentation onward for the frame whose rectified left image is left_grey and whose disparity is in
+  // artifacts_.disparity16; its stage times are added to times_.
+  core::FrameResult segment_and_estimate(const cv::Mat& left_grey, std::int64_t index, double time_s, bool regions);
+  core::FrameResult empty_result(std::int64_t index, double time_s) const;
+  core::PersonResult process_person(const segment::Silhouette& person, const cv::Mat& left_grey, double time_s,
                                     core::DepthLookupStats& depth_stats);
+
+  // The first frame after a reset, waiting for the next frame's motion (process()). Its disparity stays in
+  // artifacts_.disparity16 until the next frame's stereo, which runs after it is segmented.
+  struct HeldFrame {
+    std::int64_t index = 0;
+    double time_s = 0;
+    cv::Mat left_grey;
+  };
 
   Config config_;
   cv::Size camera_size_;  // the calibration's; results are reported in its rectified pixels
@@ -88,6 +108,7 @@ class FramePipeline {
   metrics::MetricsTracker metrics_;
   StereoRegionPlanner regions_;
   bool full_disparity_requested_ = false;
+  std::optional<HeldFrame> held_;
   std::vector<cv::Rect> written_;     // where disparity16 holds disparities of an earlier frame
   std::vector<short> depth_scratch_;  // lent to each person's DepthLookup: no allocation per joint
   cv::Mat left_input_grey_, right_input_grey_, left_resized_, right_resized_;  // conversion buffers

@@ -12,7 +12,7 @@ class PipelineProcessor final : public FrameProcessor {
   PipelineProcessor(const Config& config, const stereo::StereoCalibration& calibration)
       : pipeline_(config, calibration) {}
 
-  core::FrameResult process(const core::StereoFrame& frame) override { return pipeline_.process(frame); }
+  std::vector<core::FrameResult> process(const core::StereoFrame& frame) override { return pipeline_.process(frame); }
   void reset() override { pipeline_.reset(); }
   void prepare(ChannelSet previews_due) override {
     if (previews_due[preview::index_of(preview::Channel::kDisparity)]) pipeline_.request_full_disparity();

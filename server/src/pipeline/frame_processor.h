@@ -1,5 +1,5 @@
 // What the live pipeline runs on each frame, behind an interface so the threading of LivePipeline can be tested
-// with a hand-made processor: process a stereo frame into a FrameResult, then hand out copies of the images
+// with a hand-made processor: process a stereo frame into its FrameResults, then hand out copies of the images
 // that the watched preview channels are drawn from. frame_pipeline_factory() adapts FramePipeline (the report's
 // whole per-frame pipeline). Thread-safety: a processor is used by one thread (the processing worker).
 #pragma once
@@ -7,6 +7,7 @@
 #include <bitset>
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "core/frame.h"
 #include "core/result.h"
@@ -26,7 +27,9 @@ class FrameProcessor {
   FrameProcessor(const FrameProcessor&) = delete;
   FrameProcessor& operator=(const FrameProcessor&) = delete;
 
-  virtual core::FrameResult process(const core::StereoFrame& frame) = 0;
+  // The results the frame completes, in frame order (FramePipeline::process: the first frame after a reset is
+  // returned with the second).
+  virtual std::vector<core::FrameResult> process(const core::StereoFrame& frame) = 0;
   // Forgets what earlier frames taught (frame differencing, tracks): a looping recording starts again.
   virtual void reset() {}
   // Called before process() with the preview channels that will be taken from that frame, so that work only a

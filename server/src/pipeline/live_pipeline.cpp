@@ -214,7 +214,7 @@ void LivePipeline::process_one(Captured& captured) {
   // The previews this frame will feed are decided before processing, so the processor can prepare them.
   const ChannelSet channels = due_channels(SteadyClock::now());
   processor_->prepare(channels);
-  auto result = std::make_shared<const core::FrameResult>(processor_->process(captured.frame));
+  std::vector<core::FrameResult> results = processor_->process(captured.frame);
   const SteadyClock::time_point done = SteadyClock::now();
   const double processing_ms = ms_between(captured.captured, done);
   {
@@ -228,9 +228,14 @@ void LivePipeline::process_one(Captured& captured) {
       error_.clear();
     }
   }
-  frames_.publish(LiveFrame{result, captured.captured, processing_ms});
+  // The first frame after a reset comes with the second (FramePipeline::process); the previews show the last.
+  std::shared_ptr<const core::FrameResult> result;
+  for (core::FrameResult& completed : results) {
+    result = std::make_shared<const core::FrameResult>(std::move(completed));
+    frames_.publish(LiveFrame{result, captured.captured, processing_ms});
+  }
 
-  if (channels.none()) return;
+  if (channels.none() || result == nullptr) return;
   PreviewJob job{result, captured.captured, channels, processor_->preview_sources(channels)};
   {
     const std::lock_guard lock(mutex_);

@@ -44,8 +44,10 @@ struct LiveOptions {
 // One processed frame as published.
 struct LiveFrame {
   std::shared_ptr<const core::FrameResult> result;
-  SteadyClock::time_point captured;  // when the capture thread handed the frame on
-  double processing_ms = 0.0;        // captured -> result ready
+  // When the capture thread handed the frame on, and from then until its result was ready; a first frame
+  // held until the next (FramePipeline::process) carries the next one's.
+  SteadyClock::time_point captured;
+  double processing_ms = 0.0;
 };
 
 // One encoded preview image.

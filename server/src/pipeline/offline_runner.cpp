@@ -62,7 +62,8 @@ OfflineStats process_recording(const std::filesystem::path& recording, const Con
     while (within_limit(stats.frames, options)) {
       std::optional<DecodedFrame> decoded = decode_next(source);
       if (!decoded) break;
-      sink(pipeline.process(decoded->frame), pipeline, decoded->decode_ms);
+      for (const core::FrameResult& result : pipeline.process(decoded->frame))
+        sink(result, pipeline, decoded->decode_ms);
       stats.latency_ms.push_back(ms_since(decoded->started));
       ++stats.frames;
     }
@@ -84,7 +85,8 @@ OfflineStats process_recording(const std::filesystem::path& recording, const Con
     });
     try {
       while (std::optional<DecodedFrame> decoded = queue.pop()) {
-        sink(pipeline.process(decoded->frame), pipeline, decoded->decode_ms);
+        for (const core::FrameResult& result : pipeline.process(decoded->frame))
+          sink(result, pipeline, decoded->decode_ms);
         stats.latency_ms.push_back(ms_since(decoded->started));
         ++stats.frames;
       }
@@ -95,6 +97,7 @@ OfflineStats process_recording(const std::filesystem::path& recording, const Con
     decoder.join();
     if (decode_error) std::rethrow_exception(decode_error);
   }
+  if (const std::optional<core::FrameResult> held = pipeline.flush()) sink(*held, pipeline, 0.0);
   stats.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return stats;
 }

@@ -236,11 +236,21 @@ const SegmentationResult& Segmenter::segment(const cv::Mat& left_gray, const Dou
       options_.remove_floor &&
       floor_.update(disparity16, geometry_, memory_.valid ? memory_.bbox : cv::Rect(), options_.floor_refresh_frames);
 
+  const bool first_frame = previous_disparity16_.empty();
+  if (first_frame && options_.remove_floor && !result_.floor_valid) {
+    // No floor yet (the first fit can fall just short of its inlier share and the next succeed): the silhouette
+    // would take the floor with it and the tracks would start from that; the next frame tries again.
+    disparity16.copyTo(previous_disparity16_);
+    return result_;
+  }
   // One person for now (report 5.1); each seed is tried in turn, motion first.
   Silhouette person;
   Seed seed;
-  bool found = difference.ready() && !previous_disparity16_.empty() &&
-               motion_seed(motion, previous_disparity16_, seed) && segment_from(seed, motion, disparity16, person);
+  // The first frame segmented after a reset has no earlier disparity: its own shows the mover under the motion
+  // too (the difference's other frame has the background there, which is farther).
+  const cv::Mat& seed_disparity = first_frame ? disparity16 : previous_disparity16_;
+  bool found = difference.ready() && motion_seed(motion, seed_disparity, seed) &&
+               segment_from(seed, motion, disparity16, person);
   // While someone is followed the detector waits; once nobody is, it runs at once.
   if (found) {
     memory_.frames_without_motion = 0;

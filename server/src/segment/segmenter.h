@@ -4,7 +4,8 @@
 // around it inside a window around the motion, removal of the floor (its plane fitted in disparity space,
 // floor_plane.h), clean-up (disparity_filter.h), the person's connected components (components.h), and the
 // centre of mass of the result. The mover's disparity is read from the previous frame's disparity (where the
-// motion mask shows it) as the upper quartile under the mask: what a mover uncovers is always farther.
+// motion mask shows it; the frame's own when it is the first segmented after a reset) as the upper quartile
+// under the mask: what a mover uncovers is always farther.
 // Remembers the last silhouette: a person who stops moving, or of whom only an arm moves, stays segmented
 // whole for memory_frames; a global illumination change (no or whole-frame "motion") is bridged the same way.
 // While nobody moves and nobody is remembered, a people detector (still_person_detector.h) looks for a person

@@ -32,12 +32,12 @@ class TickSource final : public capture::StereoSource {
 
 class OnePersonProcessor final : public pipeline::FrameProcessor {
  public:
-  core::FrameResult process(const core::StereoFrame& frame) override {
+  std::vector<core::FrameResult> process(const core::StereoFrame& frame) override {
     core::FrameResult result{frame.index, frame.time_s, {}, {}};
     core::PersonResult person;
     person.skeleton.model_level = 1;
     result.people.push_back(person);
-    return result;
+    return {result};
   }
   preview::PreviewSources preview_sources(pipeline::ChannelSet) const override { return {}; }
 };

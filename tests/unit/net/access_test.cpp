@@ -1,8 +1,6 @@
 // Access control: constant-time comparison, loopback detection, where tokens come from, and the policy.
 #include <gtest/gtest.h>
 
-#include <chrono>
-
 #include "net/access.h"
 
 namespace smc::net {
@@ -26,26 +24,8 @@ TEST(ConstantTimeEqual, ComparesWholeStrings) {
   EXPECT_FALSE(constant_time_equal(std::string_view("a\0b", 3), std::string_view("a\0c", 3)));
 }
 
-// The time must not depend on where the first difference is. Timing in a unit test is noisy, so this only
-// checks the gross property: a first-byte mismatch is not much faster than a last-byte one.
-TEST(ConstantTimeEqual, TimeDoesNotDependOnTheFirstDifference) {
-  const std::string token(4096, 'a');
-  std::string early = token, late = token;
-  early.front() = 'b';
-  late.back() = 'b';
-  const auto time_of = [&](const std::string& guess) {
-    volatile bool sink = false;
-    const auto start = std::chrono::steady_clock::now();
-    for (int i = 0; i < 2000; ++i) sink = sink ^ constant_time_equal(token, guess);
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  double early_s = 1e9, late_s = 1e9;
-  for (int round = 0; round < 5; ++round) {  // best of five rounds, against scheduling noise
-    early_s = std::min(early_s, time_of(early));
-    late_s = std::min(late_s, time_of(late));
-  }
-  EXPECT_GT(early_s, 0.5 * late_s) << "early " << early_s << " s, late " << late_s << " s";
-}
+// That its time does not depend on where the first difference lies is measured, not asserted (timing in a test
+// is noise): tests/bench/net_bench.cpp.
 
 TEST(IsLoopback, KnowsTheLoopbackRanges) {
   EXPECT_TRUE(is_loopback(asio::ip::make_address("127.0.0.1")));

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <mutex>
+#include <optional>
 #include <thread>
 
 #include "pipeline/live_pipeline.h"
@@ -46,14 +48,14 @@ class FakeProcessor final : public FrameProcessor {
       : model_level_(config.pose.model_level), log_(log), work_(work) {
     ++log_.built;
   }
-  core::FrameResult process(const core::StereoFrame& frame) override {
+  std::vector<core::FrameResult> process(const core::StereoFrame& frame) override {
     if (work_ > 0ms) std::this_thread::sleep_for(work_);  // stands in for vision work
     log_.last_model_level = model_level_;
     core::FrameResult result;
     result.index = frame.index;
     result.time_s = frame.time_s;
     last_ = frame.left;
-    return result;
+    return {result};
   }
   preview::PreviewSources preview_sources(ChannelSet wanted) const override {
     ++log_.preview_requests;
@@ -184,12 +186,12 @@ TEST(LivePipeline, AProcessingFailureIsReportedAndTheServerGoesOn) {
   class Throwing final : public FrameProcessor {
    public:
     explicit Throwing(std::atomic<bool>& threw) : threw_(threw) {}
-    core::FrameResult process(const core::StereoFrame& frame) override {
+    std::vector<core::FrameResult> process(const core::StereoFrame& frame) override {
       if (frame.index == 2) {
         threw_ = true;
         throw core::CheckFailure("broken invariant on frame 2");
       }
-      return {frame.index, frame.time_s, {}, {}};
+      return {{frame.index, frame.time_s, {}, {}}};
     }
     preview::PreviewSources preview_sources(ChannelSet) const override { return {}; }
 
@@ -228,11 +230,52 @@ TEST(LivePipeline, AProcessingFailureIsReportedAndTheServerGoesOn) {
 namespace smc::pipeline {
 namespace {
 
+// FramePipeline returns the first frame after a reset with the second: both are published, in frame order.
+TEST(LivePipeline, PublishesAHeldFirstFrameBeforeTheFrameThatCompletedIt) {
+  class HoldingFirst final : public FrameProcessor {
+   public:
+    std::vector<core::FrameResult> process(const core::StereoFrame& frame) override {
+      if (!held_) {
+        held_ = core::FrameResult{frame.index, frame.time_s, {}, {}};
+        return {};
+      }
+      std::vector<core::FrameResult> results;
+      if (held_->index >= 0) results.push_back(*held_);
+      held_->index = -1;
+      results.push_back({frame.index, frame.time_s, {}, {}});
+      return results;
+    }
+    preview::PreviewSources preview_sources(ChannelSet) const override { return {}; }
+
+   private:
+    std::optional<core::FrameResult> held_;
+  };
+  LivePipeline live(
+      std::make_unique<CountingSource>(100.0, 12), [](const Config&) { return std::make_unique<HoldingFirst>(); },
+      Config{});
+  std::mutex mutex;
+  std::vector<std::int64_t> indices;
+  Subscription subscription = live.subscribe_frames([&](const LiveFrame& frame) {
+    const std::lock_guard lock(mutex);
+    indices.push_back(frame.result->index);
+  });
+  live.start();
+  const auto start = SteadyClock::now();
+  while (live.status().state == "running" && SteadyClock::now() - start < 3s) std::this_thread::sleep_for(10ms);
+  live.stop();
+  const std::lock_guard lock(mutex);
+  ASSERT_EQ(indices.size(), 12u);
+  for (std::size_t i = 0; i < indices.size(); ++i) EXPECT_EQ(indices[i], static_cast<std::int64_t>(i));
+  EXPECT_EQ(live.status().frames_processed, 12u);
+}
+
 TEST(LivePipeline, ALoopingSourceResetsTheProcessorAtEachPass) {
   class ResetCounting final : public FrameProcessor {
    public:
     explicit ResetCounting(std::atomic<int>& resets) : resets_(resets) {}
-    core::FrameResult process(const core::StereoFrame& frame) override { return {frame.index, frame.time_s, {}, {}}; }
+    std::vector<core::FrameResult> process(const core::StereoFrame& frame) override {
+      return {{frame.index, frame.time_s, {}, {}}};
+    }
     void reset() override { ++resets_; }
     preview::PreviewSources preview_sources(ChannelSet) const override { return {}; }
 

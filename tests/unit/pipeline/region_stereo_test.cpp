@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "capture/recording_format.h"
@@ -42,9 +43,10 @@ std::vector<core::FrameResult> run(const Config& config, const std::vector<core:
   FramePipeline pipeline(config, calibration());
   std::vector<core::FrameResult> results;
   for (const core::StereoFrame& frame : frames) {
-    results.push_back(pipeline.process(frame));
+    for (core::FrameResult& result : pipeline.process(frame)) results.push_back(std::move(result));
     if (stereo_fraction != nullptr) stereo_fraction->push_back(pipeline.last_times().stereo_fraction);
   }
+  if (std::optional<core::FrameResult> held = pipeline.flush()) results.push_back(std::move(*held));
   return results;
 }
 
@@ -173,8 +175,13 @@ TEST(FramePipelineReset, ForgetsEarlierFramesEntirely) {
   for (int i = 0; i < kFrames / 2; ++i) pipeline.process(frames[static_cast<std::size_t>(i)]);
   pipeline.reset();
   int compared = 0;
-  for (std::size_t i = 0; i < tail.size(); ++i) {
-    const core::FrameResult replayed = pipeline.process(tail[i]);
+  std::vector<core::FrameResult> replayed_results;
+  for (const core::StereoFrame& frame : tail) {
+    for (core::FrameResult& result : pipeline.process(frame)) replayed_results.push_back(std::move(result));
+  }
+  ASSERT_EQ(replayed_results.size(), fresh.size());
+  for (std::size_t i = 0; i < fresh.size(); ++i) {
+    const core::FrameResult& replayed = replayed_results[i];
     ASSERT_EQ(replayed.people.size(), fresh[i].people.size()) << "frame " << tail[i].index;
     for (std::size_t p = 0; p < replayed.people.size(); ++p) {
       const core::Skeleton& a = replayed.people[p].skeleton;

@@ -116,6 +116,35 @@ TEST(Segmenter, FindsTheMovingRectangleAndExcludesTheFloor) {
   }
 }
 
+// FramePipeline holds the first frame until the second's difference shows where its mover was: the first
+// segment() after a reset then reads the mover's disparity from its own frame.
+TEST(Segmenter, TheFirstFrameIsSegmentedOnceTheNextFrameShowsTheMotion) {
+  const Scene scene;
+  DoubleFrameDifference difference(SegmentOptions{}.difference_threshold);
+  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
+  difference.push(scene.left(60));
+  difference.push(scene.left(64));
+  const SegmentationResult& first = segmenter.segment(scene.left(60), difference, scene.disparity(60));
+  EXPECT_TRUE(first.floor_valid);
+  expect_person(first, 60, "first frame, late");
+  expect_person(segmenter.segment(scene.left(64), difference, scene.disparity(64)), 64, "second frame");
+}
+
+TEST(Segmenter, AFirstFrameWithoutAFloorWaitsForTheNext) {
+  const Scene scene;
+  DoubleFrameDifference difference(SegmentOptions{}.difference_threshold);
+  Segmenter segmenter(SegmentOptions{}, stereo::StereoOptions{}, scene.geometry());
+  cv::Mat no_floor = scene.disparity(60);
+  no_floor.rowRange(no_floor.rows / 2, no_floor.rows).setTo(0);  // no disparity where the floor is sampled
+  difference.push(scene.left(60));
+  difference.push(scene.left(64));
+  const SegmentationResult& first = segmenter.segment(scene.left(60), difference, no_floor);
+  EXPECT_FALSE(first.floor_valid);
+  EXPECT_TRUE(first.people.empty()) << "the floor would join the silhouette";
+  difference.push(scene.left(68));
+  expect_person(segmenter.segment(scene.left(64), difference, scene.disparity(64)), 64, "second frame");
+}
+
 TEST(Segmenter, WithoutFloorRemovalTheFloorInTheBandJoinsThePerson) {
   // The same scene without the floor model shows why it is there: the floor at the feet is at their depth.
   const Scene scene;
