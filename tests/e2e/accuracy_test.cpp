@@ -60,9 +60,9 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // 60.0; measured 89.6; mm_feet: issue 6 target 90.0; measured 278.0; swap: issue 6 target 0.03; measured 0.062;
       // outliers: issue 6 target 0.01; measured 0.144.
       {"walk-away", {4.4, 3.3, 2.8, 3.7, 8.7, 8.0, 6.0, 6.1, 10.0, 102.0, 315.0, 0.12, 0.95, 0.21, 0.05}},
-      // walk-diagonal (on 2026-12-14) mm_core: issue 6 target 60.0; measured 78.5; mm_feet: issue 6 target 90.0;
-      // measured 190.2; swap: issue 6 target 0.03; measured 0.156; outliers: issue 6 target 0.01; measured 0.102.
-      {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 89.0, 215.0, 0.21, 0.95, 0.17, 0.05}},
+      // walk-diagonal (on 2026-12-14) mm_core: issue 6 target 60.0; measured 78.0; mm_feet: issue 6 target 90.0;
+      // measured 189.6; swap: issue 6 target 0.03; measured 0.133; outliers: issue 6 target 0.01; measured 0.079.
+      {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 89.0, 215.0, 0.19, 0.95, 0.14, 0.05}},
       // turn (on 2026-12-14) mm_core: issue 6 target 60.0; measured 68.5; mm_feet: issue 6 target 90.0; measured 138.4;
       // swap: issue 6 target 0.03; measured 0.081; outliers: issue 6 target 0.01; measured 0.066.
       {"turn", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 78.0, 157.0, 0.14, 0.95, 0.13, 0.05}},

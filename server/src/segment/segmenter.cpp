@@ -159,8 +159,8 @@ bool Segmenter::plausible_still_person(const Silhouette& person, const Seed& see
          height_m >= kShortestStillPersonM && height_m <= kTallestPersonM + kPersonHeightSlackM;
 }
 
-bool Segmenter::segment_from(const Seed& seed, const cv::Mat& motion, const cv::Mat& disparity16, Silhouette& person) {
-  const FloorPlane* floor = result_.floor_valid ? &floor_ : nullptr;
+bool Segmenter::segment_from(const Seed& seed, const cv::Mat& motion, const cv::Mat& disparity16,
+                             const FloorPlane* floor, Silhouette& person) {
   const DisparityBand band = cut_before_background(band_around(seed.disparity_px, options_.depth_band_m, geometry_),
                                                    seed.disparity_px, disparity16, seed.window, seed.person_box, floor,
                                                    geometry_, options_.background_peak_fraction, histogram_);
@@ -237,7 +237,19 @@ const SegmentationResult& Segmenter::segment(const cv::Mat& left_gray, const Dou
       floor_.update(disparity16, geometry_, memory_.valid ? memory_.bbox : cv::Rect(), options_.floor_refresh_frames);
 
   const bool first_frame = previous_disparity16_.empty();
-  if (first_frame && options_.remove_floor && !result_.floor_valid) {
+  const FloorPlane* floor = result_.floor_valid ? &floor_ : nullptr;
+  if (first_frame && options_.remove_floor && floor == nullptr && difference.ready()) {
+    // The first fit reads the whole lower image, where the mover's legs can leave the floor just short of its
+    // inlier share. A fit without the motion's box serves this frame only: adopted as the model, which later
+    // fits are smoothed against, it made the next frames' feet worse (swaps 4.8 -> 5.3 % on seeds 201-203).
+    first_frame_floor_.reset();
+    const cv::Rect motion_box = mask_stats(motion, cv::Rect(0, 0, motion.cols, motion.rows)).bbox;
+    if (first_frame_floor_.update(disparity16, geometry_, motion_box, options_.floor_refresh_frames)) {
+      floor = &first_frame_floor_;
+    }
+  }
+  result_.floor_valid = floor != nullptr;
+  if (first_frame && options_.remove_floor && floor == nullptr) {
     // No floor yet (the first fit can fall just short of its inlier share and the next succeed): the silhouette
     // would take the floor with it and the tracks would start from that; the next frame tries again.
     disparity16.copyTo(previous_disparity16_);
@@ -250,14 +262,14 @@ const SegmentationResult& Segmenter::segment(const cv::Mat& left_gray, const Dou
   // too (the difference's other frame has the background there, which is farther).
   const cv::Mat& seed_disparity = first_frame ? disparity16 : previous_disparity16_;
   bool found = difference.ready() && motion_seed(motion, seed_disparity, seed) &&
-               segment_from(seed, motion, disparity16, person);
+               segment_from(seed, motion, disparity16, floor, person);
   // While someone is followed the detector waits; once nobody is, it runs at once.
   if (found) {
     memory_.frames_without_motion = 0;
     detector_wait_frames_ = 0;
   } else if (memory_seed(seed)) {
     ++memory_.frames_without_motion;
-    found = segment_from(seed, motion, disparity16, person);
+    found = segment_from(seed, motion, disparity16, floor, person);
     if (found) detector_wait_frames_ = 0;
   } else {
     // Nobody moves and nobody is remembered (any more): someone may stand still.
@@ -265,7 +277,7 @@ const SegmentationResult& Segmenter::segment(const cv::Mat& left_gray, const Dou
     // Only once the difference could show motion: before that a walker is not still, and the detector's box
     // would seed them where the motion's would not.
     found = difference.ready() && still_person_seed(left_gray, disparity16, seed) &&
-            segment_from(seed, motion, disparity16, person) && plausible_still_person(person, seed);
+            segment_from(seed, motion, disparity16, floor, person) && plausible_still_person(person, seed);
     memory_.frames_without_motion = 0;  // seen by the detector: remembered as long again
   }
   if (found) {

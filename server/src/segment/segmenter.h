@@ -136,7 +136,9 @@ class Segmenter {
   std::optional<double> nearest_quartile_disparity(const cv::Mat& disparity16, const cv::Rect& box,
                                                    const cv::Mat& mask);
   cv::Rect grown_window(const cv::Rect& box) const;  // box grown by search_margin * its height, clipped
-  bool segment_from(const Seed& seed, const cv::Mat& motion, const cv::Mat& disparity16, Silhouette& person);
+  // floor: the plane to remove, if any.
+  bool segment_from(const Seed& seed, const cv::Mat& motion, const cv::Mat& disparity16, const FloorPlane* floor,
+                    Silhouette& person);
   // Fills person.feet_mask and feet_bbox from the person's mask (in person_mask_).
   void restore_feet(const cv::Mat& disparity16, const DisparityBand& band, const FloorPlane* floor, Silhouette& person);
 
@@ -144,6 +146,7 @@ class Segmenter {
   stereo::StereoOptions stereo_options_;
   const stereo::RectifiedGeometry& geometry_;
   FloorPlane floor_;
+  FloorPlane first_frame_floor_;  // a first frame's own fit when floor_'s failed (segment())
   DisparityFilter filter_;
   ComponentSelector selector_;
   StillPersonDetector detector_;

@@ -2,7 +2,9 @@
 // arrives: FramePipeline holds the first frame after a reset and returns it, segmented, with the second.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "pipeline/frame_pipeline.h"
@@ -11,10 +13,10 @@
 namespace smc::pipeline {
 namespace {
 
-synth::SyntheticSource walker() {
+synth::SyntheticSource walker(const std::string& scenario = "walk-toward", std::uint64_t seed = 5) {
   synth::SynthOptions options;
-  options.scenario = "walk-toward";
-  options.seed = 5;
+  options.scenario = scenario;
+  options.seed = seed;
   return synth::SyntheticSource(options);
 }
 
@@ -44,6 +46,25 @@ TEST(FirstFrame, ComesWithTheSecondAndHoldsTheMover) {
   // From then on one result per frame, and nothing is held at the end.
   EXPECT_EQ(pipeline.process(source.render(2)).size(), 1u);
   EXPECT_FALSE(pipeline.flush().has_value());
+}
+
+// On this shadow seed the floor's first fit over the whole lower image falls short of its inlier share; a fit
+// without the motion's box removes the floor from the first silhouette, which is then no larger than the next.
+TEST(FirstFrame, HasItsFloorRemovedWhereTheWholeImageFitFails) {
+  synth::SyntheticSource source = walker("shadow", 44);
+  FramePipeline pipeline(Config{}, source.calibration());
+  EXPECT_TRUE(pipeline.process(source.render(0)).empty());
+  const cv::Point2d first_true_waist = source.ground_truth()[core::Keypoint::kWaist].pixel;
+  const std::vector<core::FrameResult> results = pipeline.process(source.render(1));
+  const cv::Point2d second_true_waist = source.ground_truth()[core::Keypoint::kWaist].pixel;
+  ASSERT_EQ(results.size(), 2u);
+  ASSERT_EQ(results[0].people.size(), 1u);
+  ASSERT_EQ(results[1].people.size(), 1u);
+  EXPECT_LT(results[0].people.front().mask_area_px, 1.2 * results[1].people.front().mask_area_px);
+  const core::KeypointEstimate& first = results[0].people.front().skeleton[core::Keypoint::kWaist];
+  const core::KeypointEstimate& second = results[1].people.front().skeleton[core::Keypoint::kWaist];
+  ASSERT_TRUE(first.found && second.found);
+  EXPECT_LT(cv::norm(first.pixel - first_true_waist), cv::norm(second.pixel - second_true_waist) + 1.5);
 }
 
 TEST(FirstFrame, IsFlushedEmptyWhenNoSecondFrameCame) {
