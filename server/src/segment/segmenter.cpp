@@ -238,23 +238,25 @@ const SegmentationResult& Segmenter::segment(const cv::Mat& left_gray, const Dou
 
   const bool first_frame = previous_disparity16_.empty();
   const FloorPlane* floor = result_.floor_valid ? &floor_ : nullptr;
-  if (first_frame && options_.remove_floor && floor == nullptr && difference.ready()) {
-    // The first fit reads the whole lower image, where the mover's legs can leave the floor just short of its
-    // inlier share. A fit without the motion's box serves this frame only: adopted as the model, which later
-    // fits are smoothed against, it made the next frames' feet worse (swaps 4.8 -> 5.3 % on seeds 201-203).
-    first_frame_floor_.reset();
-    const cv::Rect motion_box = mask_stats(motion, cv::Rect(0, 0, motion.cols, motion.rows)).bbox;
-    if (first_frame_floor_.update(disparity16, geometry_, motion_box, options_.floor_refresh_frames)) {
-      floor = &first_frame_floor_;
+  if (first_frame && options_.remove_floor && floor == nullptr) {
+    if (difference.ready()) {
+      // The first fit reads the whole lower image, where the mover's legs can leave the floor just short of its
+      // inlier share. A fit without the motion's box serves this frame only: adopted as the model, which later
+      // fits are smoothed against, it made the next frames' feet worse (swaps 4.8 -> 5.3 % on seeds 201-203).
+      first_frame_floor_.reset();
+      const cv::Rect motion_box = mask_stats(motion, cv::Rect(0, 0, motion.cols, motion.rows)).bbox;
+      if (first_frame_floor_.update(disparity16, geometry_, motion_box, options_.floor_refresh_frames)) {
+        floor = &first_frame_floor_;
+      }
+    }
+    if (floor == nullptr) {
+      // No floor yet: the silhouette would take the floor with it and the tracks would start from that; the
+      // next frame tries again.
+      disparity16.copyTo(previous_disparity16_);
+      return result_;
     }
   }
   result_.floor_valid = floor != nullptr;
-  if (first_frame && options_.remove_floor && floor == nullptr) {
-    // No floor yet (the first fit can fall just short of its inlier share and the next succeed): the silhouette
-    // would take the floor with it and the tracks would start from that; the next frame tries again.
-    disparity16.copyTo(previous_disparity16_);
-    return result_;
-  }
   // One person for now (report 5.1); each seed is tried in turn, motion first.
   Silhouette person;
   Seed seed;
