@@ -32,6 +32,24 @@ double trunk_centre_offset_m(const PoseOptions& options, const TrunkInputs& trun
   return std::hypot(options.trunk_half_depth_m * front, options.trunk_half_width_m * side);
 }
 
+namespace {
+
+// The head's centre line carried to the torso's middle row along the trunk's slope: the head's band from the
+// crown (half a head above the head's centre) down to the neck, moved back by the head's half width; none without
+// a head, a neck or a disparity.
+std::optional<double> head_centre_depth_m(const PoseOptions& options, const stereo::DepthLookup& depth,
+                                          const TrunkInputs& trunk, double centre_row_px, double slope_m_per_px) {
+  if (options.head_depth_weight <= 0 || !trunk.head || !trunk.neck) return std::nullopt;
+  const cv::Point2d crown = *trunk.head + 0.5 * (*trunk.head - *trunk.neck);
+  const std::optional<double> disparity_px = depth.band_disparity(crown, *trunk.neck, options.torso_inner_fraction);
+  if (!disparity_px || !(*disparity_px > 0)) return std::nullopt;
+  const double band_row_px = 0.5 * (crown.y + trunk.neck->y);
+  return depth.geometry().depth_at_disparity(*disparity_px) + options.head_half_width_m +
+         slope_m_per_px * (centre_row_px - band_row_px);
+}
+
+}  // namespace
+
 JointDepth::JointDepth(const PoseOptions& options, const stereo::DepthLookup& depth, const TrunkInputs& trunk)
     : options_(options), depth_(depth), trunk_(trunk), centre_row_px_(trunk.waist.y) {
   const stereo::RectifiedGeometry& geometry = depth.geometry();
@@ -54,6 +72,12 @@ JointDepth::JointDepth(const PoseOptions& options, const stereo::DepthLookup& de
   if (!disparity_px && trunk.person_disparity_px > 0) disparity_px = trunk.person_disparity_px;
   if (disparity_px && *disparity_px > 0) {
     centre_depth_m_ = geometry.depth_at_disparity(*disparity_px) + trunk_centre_offset_m(options, trunk);
+    if (const std::optional<double> head_m =
+            head_centre_depth_m(options, depth, trunk, centre_row_px_, slope_m_per_px_)) {
+      const double weight =
+          options.head_depth_weight * std::sqrt(std::max(0.0, 1.0 - std::pow(frontal_fraction(trunk), 2)));
+      centre_depth_m_ = (1.0 - weight) * *centre_depth_m_ + weight * *head_m;
+    }
   }
 }
 

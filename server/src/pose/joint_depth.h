@@ -5,10 +5,11 @@
 // disparity of the torso's interior (neck to waist, middle of each row), moved back from the surface by the
 // trunk's half depth seen from the front or half width seen from the side (the support of an ellipse along the
 // ray, blended by the heading), its depth sloping along the trunk as its upper and lower halves say (camera pitch,
-// lean) where the camera sees the person's front; hips and shoulders then move by their half width along the person's
-// left axis (the near side toward the camera). Feet and knees take the band of their own leg above (around) them,
-// pushed back by joint_depth_offset_m, a foot also by its length ahead of the shin along the heading. Hands keep their
-// own disparity (they swing). Thread-safety: immutable after construction.
+// lean) where the camera sees the person's front; seen from the side, the head's band (above the swinging arms,
+// which pass in front of the torso once a stride) is blended in (PoseOptions::head_depth_weight); hips and shoulders
+// then move by their half width along the person's left axis (the near side toward the camera). Feet and knees take the
+// band of their own leg above (around) them, pushed back by joint_depth_offset_m, a foot also by its length ahead of
+// the shin along the heading. Hands keep their own disparity (they swing). Thread-safety: immutable after construction.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -25,6 +26,7 @@ namespace smc::pose {
 // What one skeleton's depth model is built from (pixels of the rectified left image).
 struct TrunkInputs {
   std::optional<cv::Point2d> neck;  // the torso band runs from the neck to the waist; without a neck: none
+  std::optional<cv::Point2d> head;  // the head's band runs from above its centre to the neck
   cv::Point2d waist;
   cv::Point2d com;                 // centre of mass: the feet's band runs toward it
   double height_px = 0;            // the person's height in the image

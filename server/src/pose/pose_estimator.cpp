@@ -511,6 +511,7 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
     body_parts.emplace(
         options_, depth,
         TrunkInputs{level >= 3 ? std::optional<cv::Point2d>(point(Keypoint::kNeck)) : std::nullopt,
+                    level >= 3 ? std::optional<cv::Point2d>(point(Keypoint::kHead)) : std::nullopt,
                     point(Keypoint::kWaist), body.com, body.height_px, person.disparity_px, direction, heading});
   }
   for (const Keypoint k : core::keypoints_of_level(level)) {

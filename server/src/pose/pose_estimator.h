@@ -80,6 +80,11 @@ struct PoseOptions {
   double torso_inner_fraction = 0.5;   // middle fraction of each torso row used (edges are fattened by SAD)
   double trunk_half_depth_m = 0.10;    // the centre line behind the surface seen from the front
   double trunk_half_width_m = 0.15;    // the same seen from the side
+  // Seen from the side the near arm swings in front of the torso once a stride and pulls the torso's depth up to
+  // 0.1 m toward the camera; the head, above the arms, is blended in with this weight times how much of the side
+  // the camera sees (0: the torso alone), its centre head_half_width_m behind its surface (seen from the side).
+  double head_depth_weight = 0.5;
+  double head_half_width_m = 0.08;
   double hip_half_width_ratio = 0.05;  // hip joint from the midline, fraction of the height (0: no side offset)
   double shoulder_half_width_ratio = 0.105;
   double foot_band_ratio = 0.12;  // feet and knees: depth of their leg's band this long, fraction of body height

@@ -88,6 +88,41 @@ TEST_F(JointDepthTest, ATiltedTorsoSlopesTheTrunkJoints) {
   EXPECT_DOUBLE_EQ(JointDepth(options_, lookup, away).depth_slope_m_per_px(), 0.0);
 }
 
+TEST_F(JointDepthTest, SeenFromTheSideTheHeadIsBlendedInAgainstAnArmInFrontOfTheTorso) {
+  // The head, rows 36..59 above the neck, its centre on the torso's centre line seen from the side.
+  const double head_surface_px =
+      geometry_.disparity_at_depth(torso_depth_m() + options_.trunk_half_width_m - options_.head_half_width_m);
+  const short head_fixed = to_fixed(head_surface_px);
+  mask_(cv::Rect(154, 36, 13, 24)).setTo(255);
+  disparity16_(cv::Rect(154, 36, 13, 24)).setTo(head_fixed);
+  trunk_.head = cv::Point2d(160, 44);  // the band runs from the crown, row 36, to the neck
+  trunk_.direction = core::Direction::kLeftToRight;
+  trunk_.heading_xz = cv::Point2d(1.0, 0.0);
+  const double truth_m = torso_depth_m() + options_.trunk_half_width_m;
+  const double head_centre_m = geometry_.depth_at_disparity(static_cast<double>(head_fixed) / stereo::kDisparityScale) +
+                               options_.head_half_width_m;
+  const double blended_m = 0.5 * truth_m + 0.5 * head_centre_m;  // the side view: the full head_depth_weight
+  {
+    const stereo::DepthLookup lookup(disparity16_, geometry_, stereo_options_, mask_);
+    EXPECT_NEAR(*JointDepth(options_, lookup, trunk_).centre_depth_m(), blended_m, 1e-9);
+  }
+  // The near arm swung forward covers the torso's middle: the torso alone comes out much too near.
+  disparity16_(cv::Rect(153, 60, 15, 60)).setTo(to_fixed(9.5));
+  const stereo::DepthLookup lookup(disparity16_, geometry_, stereo_options_, mask_);
+  PoseOptions torso_only = options_;
+  torso_only.head_depth_weight = 0.0;
+  const double torso_error_m = truth_m - *JointDepth(torso_only, lookup, trunk_).centre_depth_m();
+  const double blended_error_m = truth_m - *JointDepth(options_, lookup, trunk_).centre_depth_m();
+  EXPECT_GT(torso_error_m, 0.1);
+  EXPECT_NEAR(blended_error_m, 0.5 * torso_error_m + 0.5 * (truth_m - head_centre_m), 1e-9);
+  // Seen from the front the head does not count (its face and hair are not the trunk's surface).
+  TrunkInputs toward = trunk_;
+  toward.direction = core::Direction::kBackToFront;
+  toward.heading_xz = cv::Point2d(0.0, -1.0);
+  EXPECT_DOUBLE_EQ(*JointDepth(options_, lookup, toward).centre_depth_m(),
+                   *JointDepth(torso_only, lookup, toward).centre_depth_m());
+}
+
 TEST_F(JointDepthTest, FeetTakeTheirShinNotTheFloor) {
   mask_(cv::Rect(150, 120, 6, 60)).setTo(255);  // the legs, rows 120..179
   mask_(cv::Rect(165, 120, 6, 60)).setTo(255);
