@@ -179,6 +179,15 @@ std::optional<cv::Point2d> find_head(const Body& body, const PoseOptions& option
   return offset;
 }
 
+// The report's test for a principal axis (an elongated region), passed by the silhouette or by it with its
+// restored foot rows: far away the floor removal can take a walker's lower legs and leave a squat blob
+// (walk-diagonal at 6 m: elongation 1.40-1.45 without the legs, 1.76-1.83 with them).
+bool elongated_enough(const Body& body, double min_elongation) {
+  if (body.axis.elongation >= min_elongation) return true;
+  if (body.feet_mask.data == body.mask.data) return false;  // nothing restored
+  return principal_axis(region_moments(body.feet_mask, body.feet_bbox)).elongation >= min_elongation;
+}
+
 // In a side view the trailing foot's outermost lower pixel is its heel (its toes point the way the body goes),
 // behind its foot point (ankle-toe midpoint): that foot, the one behind the other, moves ahead by shift_px.
 void move_trailing_foot_ahead(cv::Point2d& a, cv::Point2d& b, core::Direction direction, double shift_px) {
@@ -376,7 +385,7 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
 
   // Level 2: one principal-axis bone over the region's extent; needs an elongated region.
   body.axis = principal_axis(body.regions.whole);
-  if (max_level >= 2 && body.axis.valid && body.axis.elongation >= options_.min_elongation) {
+  if (max_level >= 2 && body.axis.valid && elongated_enough(body, options_.min_elongation)) {
     body.extent = axis_extent(person.mask, bbox, body.com, body.axis.angle_rad);
     if (body.extent.valid) {
       body.height_px = body.extent.length_along();

@@ -30,6 +30,17 @@ class PoseFixture : public ::testing::Test {
     return PoseEstimator(hand_made).estimate(person_, *depth_, direction);
   }
 
+  // As the segmentation gives it: the mask, and feet_mask with the rows the floor removal took restored (default
+  // options, the soles' drop included).
+  core::Skeleton estimate_with_feet(const cv::Mat& mask, const cv::Mat& feet_mask) {
+    person_ = segment::silhouette_from_mask(mask, kPersonPx, geometry_);
+    person_.feet_mask = feet_mask;
+    person_.feet_bbox = cv::boundingRect(feet_mask);
+    if (disparity_.empty()) disparity_ = test::constant_disparity(geometry_.image_size, kPersonPx);
+    depth_.emplace(disparity_, geometry_, stereo::StereoOptions{}, person_.mask);
+    return PoseEstimator(PoseOptions{}).estimate(person_, *depth_, Direction::kStationary);
+  }
+
   PoseOptions forced(int level) const {
     PoseOptions options;
     options.model_level = level;
@@ -234,11 +245,7 @@ TEST_F(PoseFixture, FeetComeFromTheMaskWithTheFeetRestored) {
   ASSERT_GE(from_cut.model_level, 4);
   EXPECT_GT(from_whole[Keypoint::kFootLeft].pixel.y - from_cut[Keypoint::kFootLeft].pixel.y, kCutRows - 1.0);
 
-  person_ = segment::silhouette_from_mask(cut, kPersonPx, geometry_);
-  person_.feet_mask = whole;
-  person_.feet_bbox = cv::boundingRect(whole);
-  depth_.emplace(disparity_, geometry_, stereo::StereoOptions{}, person_.mask);
-  const core::Skeleton restored = PoseEstimator(PoseOptions{}).estimate(person_, *depth_, Direction::kStationary);
+  const core::Skeleton restored = estimate_with_feet(cut, whole);
   ASSERT_GE(restored.model_level, 4);
   // Within a pixel: the centroid's radius and rows scale with the body height, the (shorter) mask's.
   for (const Keypoint k : {Keypoint::kFootLeft, Keypoint::kFootRight}) {
@@ -355,6 +362,23 @@ TEST_F(PoseFixture, DiscIsLevelOne) {
   EXPECT_EQ(s[Keypoint::kAxisTop].pixel.y, 80);
   EXPECT_NEAR(s[Keypoint::kAxisBottom].pixel.x, 160, 0.01);
   EXPECT_EQ(s[Keypoint::kAxisBottom].pixel.y, 160);
+}
+
+TEST_F(PoseFixture, ASquatBlobWhoseLegsTheFloorRemovalTookGetsItsAxisFromTheRestoredLegs) {
+  // Far away the floor removal can take a walker's lower legs: what is left is not elongated enough for the
+  // report's principal axis, the silhouette with its restored legs is.
+  cv::Mat squat = cv::Mat::zeros(geometry_.image_size, CV_8UC1);
+  squat(cv::Rect(140, 60, 40, 50)).setTo(255);
+  cv::Mat with_legs = squat.clone();
+  with_legs(cv::Rect(145, 110, 8, 50)).setTo(255);
+  with_legs(cv::Rect(167, 110, 8, 50)).setTo(255);
+  ASSERT_EQ(estimate(squat).model_level, 1);
+
+  const core::Skeleton s = estimate_with_feet(squat, with_legs);
+  EXPECT_GE(s.model_level, 2);
+  // The bone itself still runs along the silhouette (vertical here), over its own rows.
+  EXPECT_NEAR(s[Keypoint::kAxisTop].pixel.x, s[Keypoint::kAxisBottom].pixel.x, 0.5);
+  EXPECT_LE(s[Keypoint::kAxisBottom].pixel.y, 110.0);
 }
 
 TEST_F(PoseFixture, HorizontalBarIsLevelTwoAlongItsAxis) {
