@@ -65,6 +65,7 @@ void visit_fields(pose::PoseOptions& o, Visitor&& field) {
   field("foot_radius_ratio", o.foot_radius_ratio);
   field("foot_height_ratio", o.foot_height_ratio);
   field("trailing_foot_ahead_ratio", o.trailing_foot_ahead_ratio);
+  field("foot_inset_block_ratio", o.foot_inset_block_ratio);
   field("hip_inward_ratio", o.hip_inward_ratio);
   field("hip_inward_ratio_lateral", o.hip_inward_ratio_lateral);
   field("waist_offset_ratio", o.waist_offset_ratio);

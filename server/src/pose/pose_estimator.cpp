@@ -24,6 +24,7 @@ constexpr double kMinHeadGapPx = 3.0;
 constexpr double kHeadStartRatio = 0.25;        // the march may start this far (body heights) below the body
 constexpr double kHipGapPx = 1.0;               // the hip scan must not jump over to a hanging arm
 constexpr double kMinHeadRiseRatio = 0.2;       // the head top lies at least this far above the waist
+constexpr double kMinFootSpreadRatio = 0.12;    // feet closer than this (in x, of the height) may be one foot
 constexpr double kHeadWindowRatio = 0.06;       // half width of the head search around its column, body heights
 constexpr double kSideDepthRadiusRatio = 0.04;  // ROI radius of the left/right depth comparison
 constexpr double kFootDepthRaiseRatio = 0.12;   // feet: depth compared on the shin, this far above the foot
@@ -195,6 +196,24 @@ void move_trailing_foot_ahead(cv::Point2d& a, cv::Point2d& b, core::Direction di
   const double ahead = direction == core::Direction::kLeftToRight ? 1.0 : -1.0;
   cv::Point2d& trailing = ahead * (a.x - b.x) <= 0 ? a : b;
   trailing.x += ahead * shift_px;
+}
+
+// Walking toward the camera more than across it.
+bool walks_toward_camera(const std::optional<cv::Point2d>& heading) {
+  return heading && heading->y < 0 && std::abs(heading->y) > std::abs(heading->x);
+}
+
+// Seen from the front or back the outermost foot pixels of eq. 3.8/3.9 lie in the SAD window's fattening: the feet
+// move toward each other by inset_px, at most a quarter of their spread (they never cross), unless they are too
+// close together to be told apart.
+void move_feet_inward(cv::Point2d& a, cv::Point2d& b, double inset_px, double height_px) {
+  const double spread_px = std::abs(a.x - b.x);
+  if (spread_px < kMinFootSpreadRatio * height_px) return;
+  const double step_px = std::min(inset_px, 0.25 * spread_px);
+  cv::Point2d& image_left = a.x <= b.x ? a : b;
+  cv::Point2d& image_right = a.x <= b.x ? b : a;
+  image_left.x += step_px;
+  image_right.x -= step_px;
 }
 
 // The feet's tips: seen from the front each leg's end below the gap between the legs, else eq. 3.8/3.9.
@@ -449,8 +468,7 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
     // Walking toward the camera the legs are seen from the front, side by side. (Walking away the split put the
     // feet nearer their truth too, 7.19 -> 7.05 px on seeds 301-308, but their labels swapped in 9.9 % of frames
     // instead of 6.6, which is not understood yet; standing or walking across, the eq. 3.8/3.9 tips are kept.)
-    const bool toward_camera = heading && heading->y < 0 && std::abs(heading->y) > std::abs(heading->x);
-    if (const std::optional<Pair> feet = find_feet(body, options_, toward_camera)) {
+    if (const std::optional<Pair> feet = find_feet(body, options_, walks_toward_camera(heading))) {
       const Pair sides = left_right(*feet, depth, vote_direction(side_heading), body.height_px, body,
                                     kFootDepthRaiseRatio, keepers == nullptr ? nullptr : &keepers->feet, side_heading);
       set(Keypoint::kFootLeft, sides[0]);
@@ -512,6 +530,13 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   if (level >= 4) {
     move_trailing_foot_ahead(point(Keypoint::kFootLeft), point(Keypoint::kFootRight), direction,
                              options_.trailing_foot_ahead_ratio * body.height_px);
+    // Not toward the camera, where the feet are each leg's end below the gap (frontal_leg_tips), nor walking across
+    // or diagonally, where the outermost pixels are a heel and a toe.
+    const bool front_or_back = !lateral && (!side_heading || std::abs(side_heading->y) > std::abs(side_heading->x));
+    if (front_or_back && !walks_toward_camera(heading)) {
+      move_feet_inward(point(Keypoint::kFootLeft), point(Keypoint::kFootRight),
+                       options_.foot_inset_block_ratio * depth.options().block_size, body.height_px);
+    }
   }
 
   skeleton.model_level = level;

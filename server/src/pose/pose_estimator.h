@@ -51,6 +51,11 @@ struct PoseOptions {
   // Side views: the trailing foot's outermost pixel is its heel; the ankle-toe midpoint lies about 0.087 of
   // the height ahead of it, part of which the centroid recovers. The rest, moved ahead along the walk.
   double trailing_foot_ahead_ratio = 0.05;
+  // Seen from the front or back (or standing), eq. 3.8/3.9 take each foot's outermost pixels, which the SAD window
+  // fattens outward: the feet move toward each other by this share of the block size (stand-wave's feet were
+  // 5.1 px too far out on seeds 201-203, 5.0 on 301-308). Not where the feet are too close together to be told
+  // apart (under kMinFootSpreadRatio of the height): there both points may lie on one foot.
+  double foot_inset_block_ratio = 0.5;
   double min_leg_ratio = 0.3;  // a foot must lie this far below the waist, fraction of the body height
   // Seen from the side, the silhouette's centre of mass lies below the hip joints (the spread legs widen the
   // lower body); when walking parallel to the camera it is raised along the axis by this fraction of the body

@@ -17,6 +17,7 @@ std::vector<std::string> PoseOptions::validate() const {
   v.in_range("foot_radius_ratio", foot_radius_ratio, 0.01, 0.3);
   v.in_range("foot_height_ratio", foot_height_ratio, 0.01, 1.0);
   v.in_range("trailing_foot_ahead_ratio", trailing_foot_ahead_ratio, 0.0, 0.2);
+  v.in_range("foot_inset_block_ratio", foot_inset_block_ratio, 0.0, 2.0);
   v.in_range("hip_inward_ratio", hip_inward_ratio, 0.0, 1.0);
   v.in_range("hip_inward_ratio_lateral", hip_inward_ratio_lateral, 0.0, 1.0);
   v.in_range("waist_offset_ratio", waist_offset_ratio, 0.0, 0.2);

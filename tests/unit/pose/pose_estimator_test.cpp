@@ -24,21 +24,25 @@ class PoseFixture : public ::testing::Test {
     person_ = segment::silhouette_from_mask(mask, kPersonPx, geometry_);
     if (disparity_.empty()) disparity_ = test::constant_disparity(geometry_.image_size, kPersonPx);
     depth_.emplace(disparity_, geometry_, stereo::StereoOptions{}, person_.mask);
-    // Hand-made silhouettes keep their soles (no floor was removed): the feet stay where they are drawn.
+    // Hand-made silhouettes keep their soles (no floor was removed) and have no SAD fattening: the feet stay
+    // where they are drawn.
     PoseOptions hand_made = options;
     hand_made.foot_drop_ratio = 0.0;
+    hand_made.foot_inset_block_ratio = 0.0;
     return PoseEstimator(hand_made).estimate(person_, *depth_, direction);
   }
 
-  // As the segmentation gives it: the mask, and feet_mask with the rows the floor removal took restored (default
-  // options, the soles' drop included).
+  // As the segmentation gives it: the mask, and feet_mask with the rows the floor removal took restored (a
+  // hand-made silhouette: no SAD fattening to move the feet in from).
   core::Skeleton estimate_with_feet(const cv::Mat& mask, const cv::Mat& feet_mask) {
     person_ = segment::silhouette_from_mask(mask, kPersonPx, geometry_);
     person_.feet_mask = feet_mask;
     person_.feet_bbox = cv::boundingRect(feet_mask);
     if (disparity_.empty()) disparity_ = test::constant_disparity(geometry_.image_size, kPersonPx);
     depth_.emplace(disparity_, geometry_, stereo::StereoOptions{}, person_.mask);
-    return PoseEstimator(PoseOptions{}).estimate(person_, *depth_, Direction::kStationary);
+    PoseOptions hand_made;
+    hand_made.foot_inset_block_ratio = 0.0;
+    return PoseEstimator(hand_made).estimate(person_, *depth_, Direction::kStationary);
   }
 
   PoseOptions forced(int level) const {
@@ -255,6 +259,26 @@ TEST_F(PoseFixture, FeetComeFromTheMaskWithTheFeetRestored) {
   EXPECT_DOUBLE_EQ(restored[Keypoint::kWaist].pixel.x, from_cut[Keypoint::kWaist].pixel.x);
   EXPECT_DOUBLE_EQ(restored[Keypoint::kWaist].pixel.y, from_whole[Keypoint::kWaist].pixel.y);
   EXPECT_GT(from_whole[Keypoint::kWaist].pixel.y - from_cut[Keypoint::kWaist].pixel.y, 4.0);
+}
+
+TEST_F(PoseFixture, SeenFromTheFrontTheFeetMoveInwardOffTheFattenedEdges) {
+  const test::StickFigure figure;
+  const cv::Mat mask = test::draw_stick_figure(figure);
+  PoseOptions fattened;  // as a matched silhouette: its edges lie half a SAD window out
+  fattened.foot_drop_ratio = 0.0;
+  const double inset_px = fattened.foot_inset_block_ratio * stereo::StereoOptions{}.block_size;
+  for (const Direction direction : {Direction::kStationary, Direction::kFrontToBack, Direction::kLeftToRight}) {
+    const core::Skeleton drawn = estimate(mask, {}, direction);  // the fixture's hand-made options: no inset
+    const core::Skeleton moved = PoseEstimator(fattened).estimate(person_, *depth_, direction);
+    ASSERT_GE(moved.model_level, 4);
+    // Seen from the front or the back each foot moves toward the other; walking across nothing moves.
+    const double shift = direction == Direction::kLeftToRight ? 0.0 : inset_px;
+    for (const Keypoint k : {Keypoint::kFootLeft, Keypoint::kFootRight}) {
+      const double inward = drawn[k].pixel.x < 160 ? 1.0 : -1.0;
+      EXPECT_NEAR(moved[k].pixel.x - drawn[k].pixel.x, inward * shift, 1e-9) << core::name_of(k);
+      EXPECT_DOUBLE_EQ(moved[k].pixel.y, drawn[k].pixel.y);
+    }
+  }
 }
 
 TEST_F(PoseFixture, SideViewsMoveTheTrailingFootAhead) {
