@@ -16,23 +16,11 @@ cv::Point3d at_depth(const stereo::RectifiedGeometry& geometry, const cv::Point2
 // Without a heading the movement direction tells front view (or standing, taken as facing the camera) from side view.
 double view_without_heading(const TrunkInputs& trunk) { return core::is_lateral(trunk.direction) ? 0.0 : 1.0; }
 
-}  // namespace
-
-double frontal_fraction(const TrunkInputs& trunk) {
-  return trunk.heading_xz ? std::abs(trunk.heading_xz->y) : view_without_heading(trunk);
-}
-
-double facing_fraction(const TrunkInputs& trunk) {
-  return trunk.heading_xz ? std::max(0.0, -trunk.heading_xz->y) : view_without_heading(trunk);
-}
-
-double trunk_centre_offset_m(const PoseOptions& options, const TrunkInputs& trunk) {
+// How much of the person's side the camera sees: 1 from the side, 0 from the front or back.
+double side_fraction(const TrunkInputs& trunk) {
   const double front = frontal_fraction(trunk);
-  const double side = std::sqrt(std::max(0.0, 1.0 - front * front));
-  return std::hypot(options.trunk_half_depth_m * front, options.trunk_half_width_m * side);
+  return std::sqrt(std::max(0.0, 1.0 - front * front));
 }
-
-namespace {
 
 // The head's centre line carried to the torso's middle row along the trunk's slope: the head's band from the
 // crown (half a head above the head's centre) down to the neck, moved back by the head's half width; none without
@@ -49,6 +37,19 @@ std::optional<double> head_centre_depth_m(const PoseOptions& options, const ster
 }
 
 }  // namespace
+
+double frontal_fraction(const TrunkInputs& trunk) {
+  return trunk.heading_xz ? std::abs(trunk.heading_xz->y) : view_without_heading(trunk);
+}
+
+double facing_fraction(const TrunkInputs& trunk) {
+  return trunk.heading_xz ? std::max(0.0, -trunk.heading_xz->y) : view_without_heading(trunk);
+}
+
+double trunk_centre_offset_m(const PoseOptions& options, const TrunkInputs& trunk) {
+  return std::hypot(options.trunk_half_depth_m * frontal_fraction(trunk),
+                    options.trunk_half_width_m * side_fraction(trunk));
+}
 
 JointDepth::JointDepth(const PoseOptions& options, const stereo::DepthLookup& depth, const TrunkInputs& trunk)
     : options_(options), depth_(depth), trunk_(trunk), centre_row_px_(trunk.waist.y) {
@@ -74,8 +75,7 @@ JointDepth::JointDepth(const PoseOptions& options, const stereo::DepthLookup& de
     centre_depth_m_ = geometry.depth_at_disparity(*disparity_px) + trunk_centre_offset_m(options, trunk);
     if (const std::optional<double> head_m =
             head_centre_depth_m(options, depth, trunk, centre_row_px_, slope_m_per_px_)) {
-      const double weight =
-          options.head_depth_weight * std::sqrt(std::max(0.0, 1.0 - std::pow(frontal_fraction(trunk), 2)));
+      const double weight = options.head_depth_weight * side_fraction(trunk);
       centre_depth_m_ = (1.0 - weight) * *centre_depth_m_ + weight * *head_m;
     }
   }
