@@ -198,9 +198,12 @@ void move_trailing_foot_ahead(cv::Point2d& a, cv::Point2d& b, core::Direction di
   trailing.x += ahead * shift_px;
 }
 
+// A heading ((x, z) on the floor) more along the depth than across the view.
+bool along_depth(const cv::Point2d& heading) { return std::abs(heading.y) > std::abs(heading.x); }
+
 // Walking toward the camera more than across it.
 bool walks_toward_camera(const std::optional<cv::Point2d>& heading) {
-  return heading && heading->y < 0 && std::abs(heading->y) > std::abs(heading->x);
+  return heading && heading->y < 0 && along_depth(*heading);
 }
 
 // Seen from the front or back the outermost foot pixels of eq. 3.8/3.9 lie in the SAD window's fattening: the feet
@@ -532,7 +535,7 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
                              options_.trailing_foot_ahead_ratio * body.height_px);
     // Not toward the camera, where the feet are each leg's end below the gap (frontal_leg_tips), nor walking across
     // or diagonally, where the outermost pixels are a heel and a toe.
-    const bool front_or_back = !lateral && (!side_heading || std::abs(side_heading->y) > std::abs(side_heading->x));
+    const bool front_or_back = !lateral && (!side_heading || along_depth(*side_heading));
     if (front_or_back && !walks_toward_camera(heading)) {
       move_feet_inward(point(Keypoint::kFootLeft), point(Keypoint::kFootRight),
                        options_.foot_inset_block_ratio * depth.options().block_size, body.height_px);
