@@ -109,6 +109,9 @@ void visit_fields(pose::TrackingOptions& o, Visitor&& field) {
   field("max_coast_frames", o.max_coast_frames);
   field("gate_limbs", o.gate_limbs);
   field("max_gap_s", o.max_gap_s);
+  field("drift_smoothing", o.drift_smoothing);
+  field("manoeuvre_drift", o.manoeuvre_drift);
+  field("manoeuvre_fading", o.manoeuvre_fading);
 }
 
 template <typename Visitor>

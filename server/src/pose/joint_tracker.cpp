@@ -1,6 +1,8 @@
 #include "pose/joint_tracker.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/check.h"
 #include "core/validation.h"
@@ -12,6 +14,7 @@ using core::Keypoint;
 using core::TrackState;
 
 constexpr int kState = 6, kMeasure = 3;
+constexpr double kClearlyBetterFit = 0.25;     // a pair's crossed fit against its straight one (d2 sums)
 constexpr double kInitialSpeedSigmaMps = 1.5;  // velocity uncertainty of a new track (walking pace)
 
 bool is_limb(Keypoint k) {
@@ -36,6 +39,8 @@ cv::Point3d velocity_of(const cv::Mat& state) {
   return {state.at<double>(3), state.at<double>(4), state.at<double>(5)};
 }
 
+bool is_measured(const core::KeypointEstimate& joint) { return joint.found && joint.depth != core::DepthSource::kNone; }
+
 cv::Mat as_measurement(const cv::Point3d& p) { return (cv::Mat_<double>(3, 1) << p.x, p.y, p.z); }
 
 }  // namespace
@@ -50,6 +55,9 @@ std::vector<std::string> TrackingOptions::validate() const {
   v.in_range("max_rejections", max_rejections, 0, 100);
   v.in_range("max_coast_frames", max_coast_frames, 0, 100);
   v.in_range("max_gap_s", max_gap_s, 0.01, 10.0);
+  v.in_range("drift_smoothing", drift_smoothing, 0.01, 1.0);
+  v.in_range("manoeuvre_drift", manoeuvre_drift, 0.0, 100.0);
+  v.in_range("manoeuvre_fading", manoeuvre_fading, 1.0, 100.0);
   return v.take();
 }
 
@@ -79,6 +87,7 @@ void JointTracker::start(Track& track, const cv::Point3d& position_m) const {
   track.alive = true;
   track.rejections = 0;
   track.coasted = 0;
+  track.drift = {};
 }
 
 void JointTracker::predict(Track& track, double dt_s, double accel_noise_mps2) const {
@@ -110,9 +119,8 @@ double JointTracker::innovation_d2(const Track& track, const cv::Point3d& positi
   return d2.at<double>(0);
 }
 
-void JointTracker::update_joint(Track& track, core::KeypointEstimate& joint, double dt_s, double accel_noise_mps2,
-                                bool gated) const {
-  const bool measured = joint.found && joint.depth != core::DepthSource::kNone;
+void JointTracker::update_joint(Track& track, core::KeypointEstimate& joint, bool gated) const {
+  const bool measured = is_measured(joint);
   if (measured) {
     joint.has_measured = true;
     joint.measured_m = joint.position_m;
@@ -125,8 +133,8 @@ void JointTracker::update_joint(Track& track, core::KeypointEstimate& joint, dou
     joint.velocity_mps = {};
     return;
   }
-  predict(track, dt_s, accel_noise_mps2);
   if (measured) {
+    if (gated) follow_manoeuvre(track, joint.position_m);
     const double d2 = innovation_d2(track, joint.position_m);
     const double gate2 = options_.gate_sigmas * options_.gate_sigmas;
     joint.innovation = std::sqrt(d2 / gate2);
@@ -169,6 +177,33 @@ void JointTracker::update_joint(Track& track, core::KeypointEstimate& joint, dou
   joint.confidence = std::min(measured ? joint.confidence : 1.0, 0.6) / (1.0 + frames);
 }
 
+void JointTracker::follow_manoeuvre(Track& track, const cv::Point3d& position_m) const {
+  cv::KalmanFilter& f = track.filter;
+  // An outlier beyond the gate is rejected, not followed: it does not count as lag.
+  if (innovation_d2(track, position_m) <= options_.gate_sigmas * options_.gate_sigmas) {
+    const cv::Mat innovation = as_measurement(position_m) - f.measurementMatrix * f.statePre;
+    const cv::Mat s = f.measurementMatrix * f.errorCovPre * f.measurementMatrix.t() + f.measurementNoiseCov;
+    cv::Vec3d normalized;
+    for (int i = 0; i < kMeasure; ++i) normalized[i] = innovation.at<double>(i) / std::sqrt(s.at<double>(i, i));
+    track.drift = options_.drift_smoothing * normalized + (1.0 - options_.drift_smoothing) * track.drift;
+  }
+  if (cv::norm(track.drift) > options_.manoeuvre_drift) f.errorCovPre *= options_.manoeuvre_fading;
+}
+
+bool JointTracker::sides_swapped(const Track& left, const Track& right, const core::KeypointEstimate& left_joint,
+                                 const core::KeypointEstimate& right_joint) const {
+  if (!left.alive || !right.alive || !is_measured(left_joint) || !is_measured(right_joint)) return false;
+  const double gate2 = options_.gate_sigmas * options_.gate_sigmas;
+  const double straight_left = innovation_d2(left, left_joint.position_m);
+  const double straight_right = innovation_d2(right, right_joint.position_m);
+  const double crossed_left = innovation_d2(left, right_joint.position_m);
+  const double crossed_right = innovation_d2(right, left_joint.position_m);
+  // The crossed fit must be far the better one, and the straight one poor: hips seen from the side lie close
+  // together and fit either way.
+  const double straight = straight_left + straight_right, crossed = crossed_left + crossed_right;
+  return straight > gate2 && std::max(crossed_left, crossed_right) <= gate2 && crossed < kClearlyBetterFit * straight;
+}
+
 void JointTracker::update(core::Skeleton& skeleton, double time_s) {
   if (!options_.enabled) return;
   const double dt_s = has_time_ ? time_s - last_time_s_ : 0.0;
@@ -176,9 +211,23 @@ void JointTracker::update(core::Skeleton& skeleton, double time_s) {
   has_time_ = true;
   last_time_s_ = time_s;
   for (int i = 0; i < core::kJointCount; ++i) {
+    Track& track = tracks_[static_cast<std::size_t>(i)];
     const auto k = static_cast<Keypoint>(i);
-    const double q = is_limb(k) ? options_.accel_noise_limb_mps2 : options_.accel_noise_body_mps2;
-    update_joint(tracks_[static_cast<std::size_t>(i)], skeleton[k], dt_s, q, !is_limb(k) || options_.gate_limbs);
+    if (track.alive) predict(track, dt_s, is_limb(k) ? options_.accel_noise_limb_mps2 : options_.accel_noise_body_mps2);
+  }
+  // The side keepers (pose/left_right.h) decide the labels; where they have swapped a pair, each track follows its
+  // joint to the other side instead of rejecting the measurement, or lagging half-way across, for frames.
+  for (int i = 0; i < core::kJointCount; ++i) {
+    const auto k = static_cast<Keypoint>(i);
+    const Keypoint other = core::mirrored(k);
+    if (core::index_of(other) <= i || (is_limb(k) && !options_.gate_limbs)) continue;
+    Track& track = tracks_[static_cast<std::size_t>(i)];
+    Track& other_track = tracks_[static_cast<std::size_t>(core::index_of(other))];
+    if (sides_swapped(track, other_track, skeleton[k], skeleton[other])) std::swap(track, other_track);
+  }
+  for (int i = 0; i < core::kJointCount; ++i) {
+    const auto k = static_cast<Keypoint>(i);
+    update_joint(tracks_[static_cast<std::size_t>(i)], skeleton[k], !is_limb(k) || options_.gate_limbs);
   }
 }
 

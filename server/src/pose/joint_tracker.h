@@ -9,7 +9,9 @@
 // predicted for up to max_coast_frames (kPredicted), its pixel the projection of the prediction. The measurement is
 // kept in measured_m / measured_pixel. Confidence is scaled down with the innovation and with the frames coasted; the
 // innovation itself (over the gate) is kept in the joint for the frame's quality (pose/frame_quality.h). Measurement
-// noise is anisotropic: stereo depth (z) is far noisier than the image-plane coordinates.
+// noise is anisotropic: stereo depth (z) is far noisier than the image-plane coordinates. The gated joints fade
+// their memory in a manoeuvre (the innovations keep falling on one side: the predicted covariance is scaled up
+// while they do), and a left/right pair whose labels the side keeper swapped swaps its tracks.
 // Thread-safety: not thread-safe (keeps the tracks).
 #pragma once
 
@@ -39,7 +41,10 @@ struct TrackingOptions {
   // Knees, feet and hands do not move at constant velocity (a foot stands, then swings): when false they are
   // filtered, but neither gated nor predicted.
   bool gate_limbs = false;
-  double max_gap_s = 0.5;  // a longer gap between frames restarts every track
+  double max_gap_s = 0.5;         // a longer gap between frames restarts every track
+  double drift_smoothing = 0.3;   // weight of the newest frame in a track's mean normalised innovation
+  double manoeuvre_drift = 1.0;   // a mean normalised innovation this long is a manoeuvre (a turn, a start)
+  double manoeuvre_fading = 2.0;  // the predicted covariance is scaled by this in a manoeuvre
 
   std::vector<std::string> validate() const;
 };
@@ -59,14 +64,21 @@ class JointTracker {
     cv::KalmanFilter filter;
     int rejections = 0;
     int coasted = 0;
+    cv::Vec3d drift;  // smoothed innovation over its predicted standard deviation, per axis
   };
 
   void start(Track& track, const cv::Point3d& position_m) const;
   void predict(Track& track, double dt_s, double accel_noise_mps2) const;
   // Squared Mahalanobis distance of the measurement's innovation against the predicted state.
   double innovation_d2(const Track& track, const cv::Point3d& position_m) const;
-  void update_joint(Track& track, core::KeypointEstimate& joint, double dt_s, double accel_noise_mps2,
-                    bool gated) const;
+  // Corrects the predicted track with the joint's measurement, or carries the prediction.
+  void update_joint(Track& track, core::KeypointEstimate& joint, bool gated) const;
+  // A prediction that keeps missing the measurements on one side is lagging a change of velocity: the predicted
+  // covariance is widened so that the correction catches up (a fading-memory filter, only while it lags).
+  void follow_manoeuvre(Track& track, const cv::Point3d& position_m) const;
+  // Whether the measured pair fits the other side's predictions (both within the gate) and not its own.
+  bool sides_swapped(const Track& left, const Track& right, const core::KeypointEstimate& left_joint,
+                     const core::KeypointEstimate& right_joint) const;
 
   TrackingOptions options_;
   const stereo::RectifiedGeometry& geometry_;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "unit/segment/test_geometry.h"
@@ -14,15 +15,18 @@ using core::TrackState;
 
 constexpr double kFrameS = 1.0 / 30;
 
+void set_measured(core::KeypointEstimate& joint, const cv::Point3d& p, const stereo::RectifiedGeometry& g) {
+  joint.found = true;
+  joint.position_m = p;
+  joint.pixel = g.project(p);
+  joint.depth = core::DepthSource::kDirect;
+  joint.confidence = 1.0;
+}
+
 core::Skeleton measured_waist(const cv::Point3d& p, const stereo::RectifiedGeometry& g) {
   core::Skeleton s;
   s.model_level = 5;
-  core::KeypointEstimate& w = s[Keypoint::kWaist];
-  w.found = true;
-  w.position_m = p;
-  w.pixel = g.project(p);
-  w.depth = core::DepthSource::kDirect;
-  w.confidence = 1.0;
+  set_measured(s[Keypoint::kWaist], p, g);
   return s;
 }
 
@@ -94,21 +98,81 @@ TEST(JointTracker, RejectsAnOutlierAndRestartsWhenTheMeasurementPersists) {
   EXPECT_EQ(last, TrackState::kFiltered);
 }
 
-TEST(JointTracker, SmoothsMeasurementNoise) {
+// A sharp turn back: walking right at 1.2 m/s, then braking at 8 m/s^2 and walking back (a turn of 0.3 m radius
+// needs about 5 m/s^2 across the path). The constant-velocity prediction lags; the fading-memory step widens the
+// covariance while the innovations keep falling on one side, so the filtered waist catches up sooner than with
+// fixed covariances.
+double lag_in_a_turn_m(const TrackingOptions& options) {
+  constexpr double kBrakingMps2 = 8.0;
+  const stereo::RectifiedGeometry g = test::make_geometry();
+  JointTracker tracker(options, g);
+  const auto turning = [](double t) {
+    const double turning_s = std::max(0.0, t - 1.0);
+    return walk(t) - cv::Point3d(0.5 * kBrakingMps2 * turning_s * turning_s, 0, 0);
+  };
+  double lag_m = 0;
+  for (int frame = 0; frame < 45; ++frame) {
+    core::Skeleton s = measured_waist(turning(frame * kFrameS), g);
+    tracker.update(s, frame * kFrameS);
+    if (frame >= 30) lag_m += cv::norm(s[Keypoint::kWaist].position_m - turning(frame * kFrameS)) / 15.0;
+  }
+  return lag_m;
+}
+
+TEST(JointTracker, CatchesUpWithATurnSoonerThanAFixedFilter) {
+  TrackingOptions fixed;
+  fixed.manoeuvre_drift = 100.0;  // never a manoeuvre
+  const double fixed_lag_m = lag_in_a_turn_m(fixed);
+  const double lag_m = lag_in_a_turn_m(TrackingOptions{});
+  EXPECT_LT(lag_m, 0.7 * fixed_lag_m) << fixed_lag_m;
+}
+
+// Zero-mean noise does not look like a manoeuvre: the fading memory stays off and the filter smooths.
+TEST(JointTracker, SmoothsMeasurementNoiseWithoutTakingItForAManoeuvre) {
   const stereo::RectifiedGeometry g = test::make_geometry();
   JointTracker tracker(TrackingOptions{}, g);
-  std::mt19937 rng(3);
-  std::normal_distribution<double> depth_noise(0.0, 0.06);
-  double raw_error = 0, filtered_error = 0;
-  for (int frame = 0; frame < 120; ++frame) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  double filtered_error = 0, raw_error = 0;
+  for (int frame = 0; frame < 150; ++frame) {
     const cv::Point3d truth = walk(frame * kFrameS);
-    core::Skeleton s = measured_waist(truth + cv::Point3d(0, 0, depth_noise(rng)), g);
+    core::Skeleton s = measured_waist(truth + cv::Point3d(noise(rng), noise(rng), noise(rng)), g);
     tracker.update(s, frame * kFrameS);
-    if (frame < 20) continue;  // settling
-    raw_error += std::abs(s[Keypoint::kWaist].measured_m.z - truth.z);
-    filtered_error += std::abs(s[Keypoint::kWaist].position_m.z - truth.z);
+    if (frame < 20) continue;
+    raw_error += cv::norm(s[Keypoint::kWaist].measured_m - truth);
+    filtered_error += cv::norm(s[Keypoint::kWaist].position_m - truth);
   }
   EXPECT_LT(filtered_error, 0.6 * raw_error);
+}
+
+core::Skeleton measured_hips(const cv::Point3d& left, const cv::Point3d& right, const stereo::RectifiedGeometry& g) {
+  core::Skeleton s = measured_waist(0.5 * (left + right), g);
+  set_measured(s[Keypoint::kHipLeft], left, g);
+  set_measured(s[Keypoint::kHipRight], right, g);
+  return s;
+}
+
+// Walking away from the camera after a start the side keeper took for facing it: when the labels of the hips
+// swap, each track follows its label at once, instead of rejecting the measurement and then lagging across.
+TEST(JointTracker, TracksFollowTheSideKeepersSwapOfAPair) {
+  const stereo::RectifiedGeometry g = test::make_geometry();
+  JointTracker tracker(TrackingOptions{}, g);
+  const cv::Point3d half_width(0.15, 0, 0);
+  int frame = 0;
+  for (; frame < 10; ++frame) {
+    const cv::Point3d waist = walk(frame * kFrameS);
+    core::Skeleton s = measured_hips(waist + half_width, waist - half_width, g);
+    tracker.update(s, frame * kFrameS);
+  }
+  for (; frame < 13; ++frame) {
+    const cv::Point3d waist = walk(frame * kFrameS);
+    core::Skeleton s = measured_hips(waist - half_width, waist + half_width, g);
+    tracker.update(s, frame * kFrameS);
+    for (const Keypoint k : {Keypoint::kHipLeft, Keypoint::kHipRight}) {
+      EXPECT_EQ(s[k].track, TrackState::kFiltered) << frame;
+      EXPECT_LT(cv::norm(s[k].position_m - s[k].measured_m), 0.03) << frame;
+    }
+  }
 }
 
 TEST(JointTracker, DisabledLeavesTheSkeletonAlone) {
