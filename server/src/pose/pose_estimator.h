@@ -83,8 +83,11 @@ struct PoseOptions {
   // (fractions of the person's height) toward or away from the camera.
   bool trunk_depth_from_torso = true;  // false: each joint its own disparity (report 3.3)
   double torso_inner_fraction = 0.5;   // middle fraction of each torso row used (edges are fattened by SAD)
-  double trunk_half_depth_m = 0.10;    // the centre line behind the surface seen from the front
-  double trunk_half_width_m = 0.15;    // the same seen from the side
+  // The centre line behind the surface seen from the front. Less than the synthetic pelvis's half depth (0.11 m):
+  // at 0.10 the waist came out 21-38 mm too far from the front or back (stand-wave, walk-toward, walk-away on
+  // seeds 201-203); at 0.08 the trunk's 3D error pooled 65.1 -> 64.2 mm there, 69.8 -> 68.3 on 301-308.
+  double trunk_half_depth_m = 0.08;
+  double trunk_half_width_m = 0.15;  // the same seen from the side
   // Seen from the side the near arm swings in front of the torso once a stride and pulls the torso's depth up to
   // 0.1 m toward the camera; the head, above the arms, is blended in with this weight times how much of the side
   // the camera sees (0: the torso alone), its centre head_half_width_m behind its surface (seen from the side).
