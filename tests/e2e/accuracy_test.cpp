@@ -52,16 +52,16 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // 64.5; mm_feet: issue 6 target 90.0; measured 116.7; outliers: issue 6 target 0.01; measured 0.065.
       {"walk-right-left", {2.9, 3.1, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 73.0, 132.0, 0.03, 0.95, 0.13, 0.05}},
       // walk-toward (on 2026-12-15) feet: issue 6 target 7.0; measured 7.19; mm_core: issue 6 target 60.0; measured
-      // 75.2; mm_feet: issue 6 target 90.0; measured 320.6; swap: issue 6 target 0.03; measured 0.034; outliers: issue
+      // 72.1; mm_feet: issue 6 target 90.0; measured 320.6; swap: issue 6 target 0.03; measured 0.034; outliers: issue
       // 6 target 0.01; measured 0.034; speed: issue 6 target 0.05; measured 0.051.
-      {"walk-toward", {2.9, 2.7, 2.8, 3.7, 8.3, 8.0, 6.0, 5.0, 10.0, 86.0, 363.0, 0.09, 0.95, 0.1, 0.07}},
-      // walk-away (on 2026-12-15) head: issue 6 target 2.9; measured 3.89; neck: issue 6 target 2.7; measured 2.86;
-      // mm_core: issue 6 target 60.0; measured 93.5; mm_feet: issue 6 target 90.0; measured 271.9; swap: issue 6 target
+      {"walk-toward", {2.9, 2.7, 2.8, 3.7, 8.3, 8.0, 6.0, 5.0, 10.0, 82.0, 363.0, 0.09, 0.95, 0.1, 0.07}},
+      // walk-away (on 2026-12-15) head: issue 6 target 2.9; measured 3.90; neck: issue 6 target 2.7; measured 2.86;
+      // mm_core: issue 6 target 60.0; measured 88.7; mm_feet: issue 6 target 90.0; measured 271.9; swap: issue 6 target
       // 0.03; measured 0.076; outliers: issue 6 target 0.01; measured 0.144.
-      {"walk-away", {4.5, 3.3, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 106.0, 308.0, 0.13, 0.95, 0.21, 0.05}},
-      // walk-diagonal (on 2026-12-15) mm_core: issue 6 target 60.0; measured 73.9; mm_feet: issue 6 target 90.0;
+      {"walk-away", {4.5, 3.3, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 101.0, 308.0, 0.13, 0.95, 0.21, 0.05}},
+      // walk-diagonal (on 2026-12-15) mm_core: issue 6 target 60.0; measured 77.1; mm_feet: issue 6 target 90.0;
       // measured 190.0; swap: issue 6 target 0.03; measured 0.133; outliers: issue 6 target 0.01; measured 0.083.
-      {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 84.0, 215.0, 0.19, 0.95, 0.15, 0.05}},
+      {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 88.0, 215.0, 0.19, 0.95, 0.15, 0.05}},
       // turn (on 2026-12-15) mm_core: issue 6 target 60.0; measured 64.2; mm_feet: issue 6 target 90.0; measured 138.3;
       // swap: issue 6 target 0.03; measured 0.081; outliers: issue 6 target 0.01; measured 0.069.
       {"turn", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 73.0, 157.0, 0.14, 0.95, 0.13, 0.05}},
@@ -76,9 +76,9 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // 0.95; measured 0.934; outliers: issue 6 target 0.01; measured 0.100.
       {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 92.0, 209.0, 0.17, 0.89, 0.16, 0.05}},
       // shadow (on 2026-12-15) mm_feet: issue 6 target 90.0; measured 111.3; outliers: issue 6 target 0.01; measured
-      // 0.054.
+      // 0.060.
       {"shadow", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 126.0, 0.03, 0.95, 0.12, 0.05}},
-      // near-wall (on 2026-12-15) head: issue 6 target 2.9; measured 5.72; neck: issue 6 target 2.7; measured 5.85;
+      // near-wall (on 2026-12-15) head: issue 6 target 2.9; measured 5.75; neck: issue 6 target 2.7; measured 5.85;
       // waist: issue 6 target 2.8; measured 13.98; hips: issue 6 target 3.7; measured 5.61; feet: issue 6 target 7.0;
       // measured 14.06; feet_lr: issue 6 target 8.0; measured 17.06; knees: issue 6 target 6.0; measured 9.86;
       // shoulders: issue 6 target 5.0; measured 9.10; hands: issue 6 target 10.0; measured 21.77; mm_core: issue 6

@@ -78,6 +78,7 @@ void visit_fields(pose::PoseOptions& o, Visitor&& field) {
   field("trunk_half_width_m", o.trunk_half_width_m);
   field("head_depth_weight", o.head_depth_weight);
   field("head_half_width_m", o.head_half_width_m);
+  field("head_forward_ratio", o.head_forward_ratio);
   field("hip_half_width_ratio", o.hip_half_width_ratio);
   field("shoulder_half_width_ratio", o.shoulder_half_width_ratio);
   field("foot_band_ratio", o.foot_band_ratio);

@@ -104,6 +104,13 @@ double JointDepth::side_offset_m(Keypoint k) const {
   return sign * half_width_ratio * height_m * trunk_.heading_xz->x;
 }
 
+double JointDepth::forward_offset_m(Keypoint k) const {
+  if (k != Keypoint::kHead || !centre_depth_m_) return 0.0;
+  const double facing_z = trunk_.heading_xz ? trunk_.heading_xz->y : -view_without_heading(trunk_);
+  const double height_m = trunk_.height_px * *centre_depth_m_ / depth_.geometry().focal_px;
+  return facing_z * options_.head_forward_ratio * height_m;
+}
+
 std::optional<double> JointDepth::leg_depth_m(Keypoint k, const cv::Point2d& pixel) const {
   const double length_px = options_.foot_band_ratio * trunk_.height_px;
   if (length_px <= 0) return std::nullopt;
@@ -138,9 +145,12 @@ std::optional<cv::Point3d> JointDepth::point_of(Keypoint k, const cv::Point2d& p
     case Keypoint::kShoulderRight: {
       if (!centre_depth_m_) return std::nullopt;
       // Only above the torso's middle (head, neck, shoulders): at the waist the lower half's arms and hands
-      // make the slope cost more than it gains (measured on the synthetic recordings).
-      const double along_m = slope_m_per_px_ * std::min(0.0, pixel.y - centre_row_px_);
-      return at_depth(depth_.geometry(), pixel, *centre_depth_m_ + along_m + side_offset_m(k));
+      // make the slope cost more than it gains (measured on the synthetic recordings). Not beyond the torso
+      // either: the head takes the line at the neck's row and its own offset ahead of the neck (the slope carried
+      // up to the head was noise: a standing person's head 68 -> 46 mm in 3D on seeds 201-203).
+      const double row_px = k == Keypoint::kHead && trunk_.neck ? trunk_.neck->y : pixel.y;
+      const double along_m = slope_m_per_px_ * std::min(0.0, row_px - centre_row_px_);
+      return at_depth(depth_.geometry(), pixel, *centre_depth_m_ + along_m + side_offset_m(k) + forward_offset_m(k));
     }
     case Keypoint::kFootLeft:
     case Keypoint::kFootRight:

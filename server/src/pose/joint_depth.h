@@ -5,11 +5,13 @@
 // disparity of the torso's interior (neck to waist, middle of each row), moved back from the surface by the
 // trunk's half depth seen from the front or half width seen from the side (the support of an ellipse along the
 // ray, blended by the heading), its depth sloping along the trunk as its upper and lower halves say (camera pitch,
-// lean) where the camera sees the person's front; seen from the side, the head's band (above the swinging arms,
-// which pass in front of the torso once a stride) is blended in (PoseOptions::head_depth_weight); hips and shoulders
-// then move by their half width along the person's left axis (the near side toward the camera). Feet and knees take the
-// band of their own leg above (around) them, pushed back by joint_depth_offset_m, a foot also by its length ahead of
-// the shin along the heading. Hands keep their own disparity (they swing). Thread-safety: immutable after construction.
+// lean) where the camera sees the person's front, up to the neck (the head takes the line at the neck's row and its
+// centre's offset ahead of the neck along the way the person faces); seen from the side, the head's band (above the
+// swinging arms, which pass in front of the torso once a stride) is blended in (PoseOptions::head_depth_weight); hips
+// and shoulders then move by their half width along the person's left axis (the near side toward the camera). Feet and
+// knees take the band of their own leg above (around) them, pushed back by joint_depth_offset_m, a foot also by its
+// length ahead of the shin along the heading. Hands keep their own disparity (they swing). Thread-safety: immutable
+// after construction.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -57,7 +59,8 @@ class JointDepth {
   double depth_slope_m_per_px() const { return slope_m_per_px_; }
 
  private:
-  double side_offset_m(core::Keypoint k) const;  // z offset of a left/right trunk joint
+  double side_offset_m(core::Keypoint k) const;     // z offset of a left/right trunk joint
+  double forward_offset_m(core::Keypoint k) const;  // z offset of the head ahead of the neck
   std::optional<double> leg_depth_m(core::Keypoint k, const cv::Point2d& pixel) const;
 
   const PoseOptions& options_;

@@ -93,6 +93,10 @@ struct PoseOptions {
   // the camera sees (0: the torso alone), its centre head_half_width_m behind its surface (seen from the side).
   double head_depth_weight = 0.5;
   double head_half_width_m = 0.08;
+  // The head's centre ahead of the neck's (fraction of the height) along the way the person faces: 2 cm, where the
+  // centre of an upright head sits ahead of the base of the neck (the synthetic body's offset too); its depth
+  // moves by that much toward the camera from the front, away from it from the back.
+  double head_forward_ratio = 0.012;
   double hip_half_width_ratio = 0.05;  // hip joint from the midline, fraction of the height (0: no side offset)
   double shoulder_half_width_ratio = 0.105;
   double foot_band_ratio = 0.12;  // feet and knees: depth of their leg's band this long, fraction of body height

@@ -29,6 +29,7 @@ std::vector<std::string> PoseOptions::validate() const {
   v.in_range("trunk_half_width_m", trunk_half_width_m, 0.0, 0.5);
   v.in_range("head_depth_weight", head_depth_weight, 0.0, 1.0);
   v.in_range("head_half_width_m", head_half_width_m, 0.0, 0.3);
+  v.in_range("head_forward_ratio", head_forward_ratio, -0.1, 0.1);
   v.in_range("hip_half_width_ratio", hip_half_width_ratio, 0.0, 0.2);
   v.in_range("shoulder_half_width_ratio", shoulder_half_width_ratio, 0.0, 0.3);
   v.in_range("foot_band_ratio", foot_band_ratio, 0.0, 0.5);

@@ -43,10 +43,12 @@ TEST_F(JointDepthTest, TrunkJointsTakeTheTorsoInteriorPlusTheHalfDepth) {
   ASSERT_TRUE(depth.centre_depth_m());
   EXPECT_NEAR(*depth.centre_depth_m(), torso_depth_m() + options_.trunk_half_depth_m, 1e-9);
   EXPECT_NEAR(depth.depth_slope_m_per_px(), 0.0, 1e-12);  // a flat torso
-  // The head's own pixel (background) does not matter: it lies on the trunk's line, on its own ray.
+  // The head's own pixel (background) does not matter: it lies on the trunk's line, on its own ray, ahead of the
+  // neck toward the camera (a standing person is taken to face it).
   const std::optional<cv::Point3d> head = depth.point_of(Keypoint::kHead, {160, 40});
   ASSERT_TRUE(head);
-  EXPECT_NEAR(head->z, *depth.centre_depth_m(), 1e-9);
+  const double height_m = trunk_.height_px * *depth.centre_depth_m() / geometry_.focal_px;
+  EXPECT_NEAR(head->z, *depth.centre_depth_m() - options_.head_forward_ratio * height_m, 1e-9);
   EXPECT_LT(cv::norm(geometry_.project(*head) - cv::Point2d(160, 40)), 1e-6);
   // Standing still (no heading): the hips are not moved toward either side.
   EXPECT_NEAR(depth.point_of(Keypoint::kHipLeft, {155, 119})->z, depth.point_of(Keypoint::kHipRight, {165, 119})->z,
@@ -86,6 +88,23 @@ TEST_F(JointDepthTest, ATiltedTorsoSlopesTheTrunkJoints) {
   TrunkInputs away = trunk_;
   away.heading_xz = cv::Point2d(0.0, 1.0);  // nor from the back
   EXPECT_DOUBLE_EQ(JointDepth(options_, lookup, away).depth_slope_m_per_px(), 0.0);
+}
+
+// The head sits ahead of the neck the way the person faces, and the torso's slope is not carried up beyond the
+// neck to it: extrapolated over the head's rows the slope was noise.
+TEST_F(JointDepthTest, TheHeadSitsAheadOfTheNeckTheWayThePersonFaces) {
+  disparity16_(cv::Rect(153, 60, 15, 30)).setTo(to_fixed(9.0));  // upper half nearer: leaning toward the camera
+  const stereo::DepthLookup lookup(disparity16_, geometry_, stereo_options_, mask_);
+  for (const double heading_z : {-1.0, 1.0}) {
+    trunk_.direction = heading_z < 0 ? core::Direction::kBackToFront : core::Direction::kFrontToBack;
+    trunk_.heading_xz = cv::Point2d(0.0, heading_z);
+    const JointDepth depth(options_, lookup, trunk_);
+    ASSERT_TRUE(depth.centre_depth_m());
+    const double height_m = trunk_.height_px * *depth.centre_depth_m() / geometry_.focal_px;
+    const double neck_z = depth.point_of(Keypoint::kNeck, *trunk_.neck)->z;
+    const double head_z = depth.point_of(Keypoint::kHead, {160, 40})->z;
+    EXPECT_NEAR(head_z - neck_z, heading_z * options_.head_forward_ratio * height_m, 1e-9) << heading_z;
+  }
 }
 
 TEST_F(JointDepthTest, SeenFromTheSideTheHeadIsBlendedInAgainstAnArmInFrontOfTheTorso) {
