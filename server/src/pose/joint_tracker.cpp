@@ -43,6 +43,17 @@ bool is_measured(const core::KeypointEstimate& joint) { return joint.found && jo
 
 cv::Mat as_measurement(const cv::Point3d& p) { return (cv::Mat_<double>(3, 1) << p.x, p.y, p.z); }
 
+// A measurement against the predicted state: its residual and the residual's covariance S = H P H' + R.
+struct Innovation {
+  cv::Mat residual;
+  cv::Mat covariance;
+};
+
+Innovation innovation_of(const cv::KalmanFilter& f, const cv::Point3d& position_m) {
+  return {as_measurement(position_m) - f.measurementMatrix * f.statePre,
+          f.measurementMatrix * f.errorCovPre * f.measurementMatrix.t() + f.measurementNoiseCov};
+}
+
 }  // namespace
 
 std::vector<std::string> TrackingOptions::validate() const {
@@ -112,10 +123,8 @@ void JointTracker::predict(Track& track, double dt_s, double accel_noise_mps2) c
 }
 
 double JointTracker::innovation_d2(const Track& track, const cv::Point3d& position_m) const {
-  const cv::KalmanFilter& f = track.filter;
-  const cv::Mat innovation = as_measurement(position_m) - f.measurementMatrix * f.statePre;
-  const cv::Mat s = f.measurementMatrix * f.errorCovPre * f.measurementMatrix.t() + f.measurementNoiseCov;
-  const cv::Mat d2 = innovation.t() * s.inv(cv::DECOMP_CHOLESKY) * innovation;
+  const Innovation i = innovation_of(track.filter, position_m);
+  const cv::Mat d2 = i.residual.t() * i.covariance.inv(cv::DECOMP_CHOLESKY) * i.residual;
   return d2.at<double>(0);
 }
 
@@ -181,10 +190,11 @@ void JointTracker::follow_manoeuvre(Track& track, const cv::Point3d& position_m)
   cv::KalmanFilter& f = track.filter;
   // An outlier beyond the gate is rejected, not followed: it does not count as lag.
   if (innovation_d2(track, position_m) <= options_.gate_sigmas * options_.gate_sigmas) {
-    const cv::Mat innovation = as_measurement(position_m) - f.measurementMatrix * f.statePre;
-    const cv::Mat s = f.measurementMatrix * f.errorCovPre * f.measurementMatrix.t() + f.measurementNoiseCov;
+    const Innovation innovation = innovation_of(f, position_m);
     cv::Vec3d normalized;
-    for (int i = 0; i < kMeasure; ++i) normalized[i] = innovation.at<double>(i) / std::sqrt(s.at<double>(i, i));
+    for (int i = 0; i < kMeasure; ++i) {
+      normalized[i] = innovation.residual.at<double>(i) / std::sqrt(innovation.covariance.at<double>(i, i));
+    }
     track.drift = options_.drift_smoothing * normalized + (1.0 - options_.drift_smoothing) * track.drift;
   }
   if (cv::norm(track.drift) > options_.manoeuvre_drift) f.errorCovPre *= options_.manoeuvre_fading;
