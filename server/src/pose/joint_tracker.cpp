@@ -54,6 +54,12 @@ Innovation innovation_of(const cv::KalmanFilter& f, const cv::Point3d& position_
           f.measurementMatrix * f.errorCovPre * f.measurementMatrix.t() + f.measurementNoiseCov};
 }
 
+// Squared Mahalanobis distance of an innovation.
+double mahalanobis_d2(const Innovation& i) {
+  const cv::Mat d2 = i.residual.t() * i.covariance.inv(cv::DECOMP_CHOLESKY) * i.residual;
+  return d2.at<double>(0);
+}
+
 }  // namespace
 
 std::vector<std::string> TrackingOptions::validate() const {
@@ -123,9 +129,7 @@ void JointTracker::predict(Track& track, double dt_s, double accel_noise_mps2) c
 }
 
 double JointTracker::innovation_d2(const Track& track, const cv::Point3d& position_m) const {
-  const Innovation i = innovation_of(track.filter, position_m);
-  const cv::Mat d2 = i.residual.t() * i.covariance.inv(cv::DECOMP_CHOLESKY) * i.residual;
-  return d2.at<double>(0);
+  return mahalanobis_d2(innovation_of(track.filter, position_m));
 }
 
 void JointTracker::update_joint(Track& track, core::KeypointEstimate& joint, bool gated) const {
@@ -189,8 +193,8 @@ void JointTracker::update_joint(Track& track, core::KeypointEstimate& joint, boo
 void JointTracker::follow_manoeuvre(Track& track, const cv::Point3d& position_m) const {
   cv::KalmanFilter& f = track.filter;
   // An outlier beyond the gate is rejected, not followed: it does not count as lag.
-  if (innovation_d2(track, position_m) <= options_.gate_sigmas * options_.gate_sigmas) {
-    const Innovation innovation = innovation_of(f, position_m);
+  const Innovation innovation = innovation_of(f, position_m);
+  if (mahalanobis_d2(innovation) <= options_.gate_sigmas * options_.gate_sigmas) {
     cv::Vec3d normalized;
     for (int i = 0; i < kMeasure; ++i) {
       normalized[i] = innovation.residual.at<double>(i) / std::sqrt(innovation.covariance.at<double>(i, i));

@@ -19,11 +19,16 @@ constexpr double kStickFigureHeightPx = 162.0;  // the stick figure's extent alo
 
 class PoseFixture : public ::testing::Test {
  protected:
-  core::Skeleton estimate(const cv::Mat& mask, const PoseOptions& options = {},
-                          Direction direction = Direction::kStationary) {
+  // The person of mask at kPersonPx, and the depth look-up over the fixture's disparity (constant unless set).
+  void prepare(const cv::Mat& mask) {
     person_ = segment::silhouette_from_mask(mask, kPersonPx, geometry_);
     if (disparity_.empty()) disparity_ = test::constant_disparity(geometry_.image_size, kPersonPx);
     depth_.emplace(disparity_, geometry_, stereo::StereoOptions{}, person_.mask);
+  }
+
+  core::Skeleton estimate(const cv::Mat& mask, const PoseOptions& options = {},
+                          Direction direction = Direction::kStationary) {
+    prepare(mask);
     // Hand-made silhouettes keep their soles (no floor was removed) and have no SAD fattening: the feet stay
     // where they are drawn.
     PoseOptions hand_made = options;
@@ -35,11 +40,9 @@ class PoseFixture : public ::testing::Test {
   // As the segmentation gives it: the mask, and feet_mask with the rows the floor removal took restored (a
   // hand-made silhouette: no SAD fattening to move the feet in from).
   core::Skeleton estimate_with_feet(const cv::Mat& mask, const cv::Mat& feet_mask) {
-    person_ = segment::silhouette_from_mask(mask, kPersonPx, geometry_);
+    prepare(mask);
     person_.feet_mask = feet_mask;
     person_.feet_bbox = cv::boundingRect(feet_mask);
-    if (disparity_.empty()) disparity_ = test::constant_disparity(geometry_.image_size, kPersonPx);
-    depth_.emplace(disparity_, geometry_, stereo::StereoOptions{}, person_.mask);
     PoseOptions hand_made;
     hand_made.foot_inset_block_ratio = 0.0;
     return PoseEstimator(hand_made).estimate(person_, *depth_, Direction::kStationary);
