@@ -71,10 +71,10 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // clutter (on 2026-12-15) mm_core: issue 6 target 60.0; measured 61.4; mm_feet: issue 6 target 90.0; measured
       // 113.3; outliers: issue 6 target 0.01; measured 0.036.
       {"clutter", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 70.0, 129.0, 0.03, 0.95, 0.1, 0.05}},
-      // tour (on 2026-12-15) head: issue 6 target 2.9; measured 2.99; mm_core: issue 6 target 60.0; measured 81.4;
-      // mm_feet: issue 6 target 90.0; measured 184.3; swap: issue 6 target 0.03; measured 0.118; detect: issue 6 target
-      // 0.95; measured 0.934; outliers: issue 6 target 0.01; measured 0.100.
-      {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 92.0, 209.0, 0.17, 0.89, 0.16, 0.05}},
+      // tour (on 2026-12-15) head: issue 6 target 2.9; measured 2.99; mm_core: issue 6 target 60.0; measured 77.0;
+      // mm_feet: issue 6 target 90.0; measured 182.5; swap: issue 6 target 0.03; measured 0.118; detect: issue 6 target
+      // 0.95; measured 0.928; outliers: issue 6 target 0.01; measured 0.086.
+      {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 87.0, 207.0, 0.17, 0.88, 0.15, 0.05}},
       // shadow (on 2026-12-15) mm_feet: issue 6 target 90.0; measured 111.3; outliers: issue 6 target 0.01; measured
       // 0.060.
       {"shadow", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 126.0, 0.03, 0.95, 0.12, 0.05}},

@@ -86,6 +86,7 @@ void visit_fields(pose::PoseOptions& o, Visitor&& field) {
   field("foot_forward_ratio", o.foot_forward_ratio);
   field("min_joint_confidence", o.min_joint_confidence);
   field("min_frame_quality", o.min_frame_quality);
+  field("min_cut_height_m", o.min_cut_height_m);
   field("limb_history_frames", o.limb_history_frames);
   field("limb_tolerance_ratio", o.limb_tolerance_ratio);
   field("full_disparity_density", o.full_disparity_density);

@@ -16,6 +16,7 @@ using core::Keypoint;
 
 constexpr int kAreaHistoryFrames = 15;  // the running median area: half a second at 30 fps
 constexpr int kMinHistory = 3;          // a median of fewer frames is no reference yet
+constexpr int kCentreLevel = 1;         // the centre of mass and its vertical bar: what a limb in view keeps
 constexpr int kReportLevel3 = 3;        // head, neck, waist and the lower bone: what a poor frame keeps
 
 // The joint a joint's bone hangs from; nullopt for the waist (the root), the hips and the shoulders: their
@@ -206,6 +207,20 @@ void FrameQuality::choose_level(core::Skeleton& skeleton, const segment::Silhoue
   skeleton.model_level = kReportLevel3;
 }
 
+double FrameQuality::silhouette_height_m(const segment::Silhouette& person, const cv::Rect& box) const {
+  if (!(person.depth_m > 0) || geometry_.focal_px <= 0) return core::kNaN;
+  return box.height * person.depth_m / geometry_.focal_px;
+}
+
+void FrameQuality::keep_centre_only(core::Skeleton& skeleton) {
+  const std::span<const Keypoint> kept = core::keypoints_of_level(kCentreLevel);
+  for (int i = 0; i < core::kKeypointCount; ++i) {
+    const auto k = static_cast<Keypoint>(i);
+    if (std::find(kept.begin(), kept.end(), k) == kept.end()) skeleton[k].found = false;
+  }
+  skeleton.model_level = kCentreLevel;
+}
+
 FrameMeasures FrameQuality::apply(core::Skeleton& skeleton, const segment::Silhouette& person,
                                   const cv::Mat& disparity16, double time_s) {
   FrameMeasures m;
@@ -224,9 +239,12 @@ FrameMeasures FrameQuality::apply(core::Skeleton& skeleton, const segment::Silho
                              ? disparity_density(disparity16(box), person.mask(box), min_valid16_)
                              : core::kNaN;
   if (std::isfinite(density)) m.disparity = std::min(1.0, density / options_.full_disparity_density);
+  bool limb_only = false;
   if (!box.empty()) {
     const cv::Rect matchable = stereo::matchable_area(person.mask.size(), stereo_, person.disparity_px);
-    m.in_view = 1.0 - std::min(1.0, static_cast<double>(cut_off_px(person.mask, box, matchable)) / box.height);
+    const int cut_px = cut_off_px(person.mask, box, matchable);
+    m.in_view = 1.0 - std::min(1.0, static_cast<double>(cut_px) / box.height);
+    limb_only = cut_px > 0 && silhouette_height_m(person, box) < options_.min_cut_height_m;
   }
 
   double innovation_sum = 0;
@@ -246,7 +264,11 @@ FrameMeasures FrameQuality::apply(core::Skeleton& skeleton, const segment::Silho
     core::KeypointEstimate& joint = skeleton[static_cast<Keypoint>(i)];
     joint.confidence = std::clamp(joint.confidence * std::max(kMinInViewFactor, one_if_nan(m.in_view)), 0.0, 1.0);
   }
-  choose_level(skeleton, person, skeleton.quality);
+  if (limb_only) {
+    keep_centre_only(skeleton);
+  } else {
+    choose_level(skeleton, person, skeleton.quality);
+  }
   return m;
 }
 

@@ -32,6 +32,12 @@
 // error, and most feet more than 20 px off are left/right swaps, which no length shows; so the default
 // thresholds only drop what is clearly wrong (a bone far from its running length, a collapsed frame).
 //
+// A person cut by the edge (in_view < 1) whose silhouette is shorter than min_cut_height_m at its depth is a limb
+// reaching into view (the arm swung ahead of a walker coming in, the trailing arm of one leaving): the head, the
+// feet and the rest of the model would come from an arm, so the frame keeps only level 1 (the centre), whatever
+// level was asked for. Measured on tour (seeds 201-203): such slivers are 0.3-0.85 m tall, a walker cut by the
+// edge with the trunk in view 1.2 m or more.
+//
 // Then: a joint (not the waist, which every level has) whose confidence is under min_joint_confidence is not
 // emitted (the level stays: its other joints are kept); in auto mode (model_level 0) a frame whose quality is
 // under min_frame_quality keeps only the level-3 model (head, neck, waist, and the lower end from the
@@ -93,6 +99,9 @@ class FrameQuality {
   double limb_length_m(const core::Skeleton& skeleton, core::Keypoint joint, double depth_m) const;
   double score_limbs(core::Skeleton& skeleton, double depth_m);
   void choose_level(core::Skeleton& skeleton, const segment::Silhouette& person, double quality) const;
+  // The silhouette's height in metres at the person's depth; NaN without a depth.
+  double silhouette_height_m(const segment::Silhouette& person, const cv::Rect& box) const;
+  static void keep_centre_only(core::Skeleton& skeleton);
 
   PoseOptions options_;
   stereo::StereoOptions stereo_;

@@ -110,8 +110,11 @@ struct PoseOptions {
   // the heading's depth part (a person without a heading is taken to face the camera).
   double foot_forward_ratio = 0.076;
   // Noise-aware model (report chapter 6, pose/frame_quality.h).
-  double min_joint_confidence = 0.05;   // a joint (not the waist) less confident is not emitted; 0: every joint is
-  double min_frame_quality = 0.0;       // auto: a frame of lower quality keeps only level 3; 0: never lowered
+  double min_joint_confidence = 0.05;  // a joint (not the waist) less confident is not emitted; 0: every joint is
+  double min_frame_quality = 0.0;      // auto: a frame of lower quality keeps only level 3; 0: never lowered
+  // A silhouette cut by the view's edge and shorter than this (metres at its depth) is a limb reaching into view,
+  // not a person: only its centre is kept (pose/frame_quality.h); 0: never.
+  double min_cut_height_m = 1.0;
   int limb_history_frames = 30;         // frames of each joint's running limb length (median)
   double limb_tolerance_ratio = 0.5;    // relative deviation from the running length at which consistency is 0
   double full_disparity_density = 0.3;  // fraction of the mask with a disparity that scores 1

@@ -37,6 +37,7 @@ std::vector<std::string> PoseOptions::validate() const {
   v.in_range("foot_forward_ratio", foot_forward_ratio, 0.0, 0.2);
   v.in_range("min_joint_confidence", min_joint_confidence, 0.0, 1.0);
   v.in_range("min_frame_quality", min_frame_quality, 0.0, 1.0);
+  v.in_range("min_cut_height_m", min_cut_height_m, 0.0, 2.5);
   v.in_range("limb_history_frames", limb_history_frames, 3, 1000);
   v.in_range("limb_tolerance_ratio", limb_tolerance_ratio, 0.01, 10.0);
   v.in_range("full_disparity_density", full_disparity_density, 0.01, 1.0);

@@ -183,6 +183,39 @@ TEST_F(FrameQualityTest, APersonHalfBeyondTheDisparitiesLowersTheQualityAndTheCo
   EXPECT_NEAR(along[Keypoint::kHead].confidence, 0.3, 1e-9);
 }
 
+TEST_F(FrameQualityTest, AShortSliverAtTheEdgeIsALimbInViewAndKeepsOnlyItsCentre) {
+  PoseOptions options;
+  options.model_level = 6;  // even an explicit level: the model would be built from an arm
+  FrameQuality quality(options, stereo_, geometry_);
+  double t = 0;
+  settle(quality, 10, t);
+  // 40 px tall at 2.95 m: 0.48 m, under min_cut_height_m (1.0), on the matchable area's left edge (column 14).
+  const cv::Rect sliver(14, 100, 12, 40);
+  core::Skeleton at_edge = level5();
+  quality.apply(at_edge, box_person(sliver), disparity_, t);
+  EXPECT_EQ(at_edge.model_level, 1);
+  EXPECT_TRUE(at_edge[Keypoint::kWaist].found);
+  for (const Keypoint k : {Keypoint::kHead, Keypoint::kNeck, Keypoint::kHipLeft, Keypoint::kHipRight,
+                           Keypoint::kFootLeft, Keypoint::kFootRight}) {
+    EXPECT_FALSE(at_edge[k].found) << core::name_of(k);
+  }
+  // The same silhouette inside the view (a crouch, a child) is not cut: its joints stay.
+  quality.reset();
+  t = 0;
+  settle(quality, 10, t);
+  core::Skeleton inside = level5();
+  quality.apply(inside, box_person(cv::Rect(150, 100, 12, 40)), disparity_, t);
+  EXPECT_EQ(inside.model_level, 5);
+  EXPECT_TRUE(inside[Keypoint::kHead].found);
+  // Off (0), the sliver at the edge keeps its model too.
+  options.min_cut_height_m = 0.0;
+  FrameQuality off(options, stereo_, geometry_);
+  core::Skeleton kept = level5();
+  off.apply(kept, box_person(sliver), disparity_, 0.0);
+  EXPECT_EQ(kept.model_level, 5);
+  EXPECT_TRUE(kept[Keypoint::kHead].found);
+}
+
 TEST_F(FrameQualityTest, AFootFarFromItsRunningLegLengthIsDroppedAndTheOthersKept) {
   FrameQuality quality(PoseOptions{}, stereo_, geometry_);
   double t = 0;
