@@ -181,9 +181,13 @@ std::optional<cv::Point2d> HeadingTracker::early_depth_heading() const {
   return cv::Point2d(0.0, way);
 }
 
-std::optional<cv::Point2d> HeadingTracker::side_heading() const {
+std::optional<cv::Point2d> HeadingTracker::measured_or_early_heading() const {
   if (const std::optional<cv::Point2d> walked = heading()) return walked;
-  if (const std::optional<cv::Point2d> early = early_depth_heading()) return early;
+  return early_depth_heading();
+}
+
+std::optional<cv::Point2d> HeadingTracker::side_heading() const {
+  if (const std::optional<cv::Point2d> known = measured_or_early_heading()) return known;
   return assumed_;
 }
 

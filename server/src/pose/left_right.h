@@ -99,9 +99,14 @@ class HeadingTracker {
   // Before a heading is measured: toward or away from the camera ((0, -1) or (0, 1)) when the centre has moved
   // steadily along the depth over the track's first steps, for side_heading.
   std::optional<cv::Point2d> early_depth_heading() const;
-  // The measured heading, else the early one, else the assumed one: for the left/right votes only, which
-  // otherwise guess.
+  // The measured heading, else the early one, else the assumed one: for the feet's left/right votes only,
+  // which otherwise guess.
   std::optional<cv::Point2d> side_heading() const;
+  // The measured heading, else the early one: for the hips' votes (and the shoulders, which take the hips'
+  // sides). Walking away, the facing-the-camera guess swapped them until the heading was measured (walk-away's
+  // shoulders 4.43 -> 4.17 px on seeds 201-203); the entering assumption made them worse from the side
+  // (shoulders 3.49 -> 3.73 px on walk-left-right).
+  std::optional<cv::Point2d> measured_or_early_heading() const;
   bool empty() const { return track_.empty(); }
   // person_box: the person's first box; matchable: where the matcher gives disparities (stereo::matchable_area).
   void assume_entering(const cv::Rect& person_box, const cv::Rect& matchable);

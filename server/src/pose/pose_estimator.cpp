@@ -448,7 +448,7 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   }
 
   // The heading for left/right, from the person's track (their centre at their disparity).
-  std::optional<cv::Point2d> heading, side_heading;
+  std::optional<cv::Point2d> heading, side_heading, hip_heading;
   if (keepers != nullptr && person.disparity_px > 0) {
     if (keepers->heading.empty()) {
       keepers->heading.assume_entering(
@@ -457,6 +457,7 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
     keepers->heading.observe(depth.geometry().reproject(person.com_px, person.disparity_px));
     heading = keepers->heading.heading();
     side_heading = keepers->heading.side_heading();
+    hip_heading = keepers->heading.measured_or_early_heading();
   }
 
   // The side votes take a person the heading tracker does not see walking as standing (facing the camera),
@@ -483,8 +484,8 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   // Level 5: the hips.
   if (max_level >= 5 && level == 4) {
     if (const std::optional<Pair> hips = find_hips(body, options_, direction)) {
-      const Pair sides = left_right(*hips, depth, vote_direction(heading), body.height_px, body, 0.0,
-                                    keepers == nullptr ? nullptr : &keepers->hips, heading);
+      const Pair sides = left_right(*hips, depth, vote_direction(hip_heading), body.height_px, body, 0.0,
+                                    keepers == nullptr ? nullptr : &keepers->hips, hip_heading);
       set(Keypoint::kHipLeft, sides[0]);
       set(Keypoint::kHipRight, sides[1]);
       level = 5;

@@ -253,6 +253,22 @@ TEST(HeadingTracker, WalkingAwayTellsTheSidesAfterTwoSteps) {
   EXPECT_DOUBLE_EQ(tracker.side_heading()->y, 1.0);
 }
 
+TEST(HeadingTracker, TheHipsTakeTheEarlyHeadingButNotTheAssumedOne) {
+  // Walking away: after two steps the hips know the person shows the back, as the feet do.
+  HeadingTracker away;
+  for (int frame = 0; frame < 3; ++frame) away.observe({0.0, 1.0, 3.0 + 0.045 * frame});
+  EXPECT_FALSE(away.heading());
+  ASSERT_TRUE(away.measured_or_early_heading());
+  EXPECT_DOUBLE_EQ(away.measured_or_early_heading()->y, 1.0);
+  // First seen at the left edge: the feet assume the person walks in, the hips do not.
+  HeadingTracker entering;
+  entering.assume_entering(cv::Rect(13, 70, 60, 140),
+                           stereo::matchable_area(cv::Size(320, 240), stereo::StereoOptions{}, 8.0));
+  entering.observe({-1.8, 0.2, 3.5});
+  ASSERT_TRUE(entering.side_heading());
+  EXPECT_FALSE(entering.measured_or_early_heading());
+}
+
 TEST(HeadingTracker, OneGlitchedDepthIsNoEarlyHeading) {
   // The first centre 0.15 m nearer (a depth outlier), then standing: one step moved, the next did not.
   HeadingTracker tracker;
