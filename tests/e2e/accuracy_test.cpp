@@ -56,15 +56,15 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // 6 target 0.01; measured 0.034; speed: issue 6 target 0.05; measured 0.051.
       {"walk-toward", {2.9, 2.7, 2.8, 3.7, 8.3, 8.0, 6.0, 5.0, 10.0, 82.0, 363.0, 0.09, 0.95, 0.1, 0.07}},
       // walk-away (on 2026-12-15) head: issue 6 target 2.9; measured 3.90; neck: issue 6 target 2.7; measured 2.86;
-      // mm_core: issue 6 target 60.0; measured 88.7; mm_feet: issue 6 target 90.0; measured 271.9; swap: issue 6 target
-      // 0.03; measured 0.076; outliers: issue 6 target 0.01; measured 0.144.
-      {"walk-away", {4.5, 3.3, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 101.0, 308.0, 0.13, 0.95, 0.21, 0.05}},
+      // mm_core: issue 6 target 60.0; measured 88.7; mm_feet: issue 6 target 90.0; measured 266.3; swap: issue 6 target
+      // 0.03; measured 0.090; outliers: issue 6 target 0.01; measured 0.130.
+      {"walk-away", {4.5, 3.3, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 101.0, 301.0, 0.14, 0.95, 0.2, 0.05}},
       // walk-diagonal (on 2026-12-15) mm_core: issue 6 target 60.0; measured 77.1; mm_feet: issue 6 target 90.0;
       // measured 190.0; swap: issue 6 target 0.03; measured 0.133; outliers: issue 6 target 0.01; measured 0.083.
       {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 88.0, 215.0, 0.19, 0.95, 0.15, 0.05}},
-      // turn (on 2026-12-15) mm_core: issue 6 target 60.0; measured 64.2; mm_feet: issue 6 target 90.0; measured 138.3;
-      // swap: issue 6 target 0.03; measured 0.081; outliers: issue 6 target 0.01; measured 0.069.
-      {"turn", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 73.0, 157.0, 0.14, 0.95, 0.13, 0.05}},
+      // turn (on 2026-12-15) mm_core: issue 6 target 60.0; measured 64.2; mm_feet: issue 6 target 90.0; measured 137.9;
+      // swap: issue 6 target 0.03; measured 0.075; outliers: issue 6 target 0.01; measured 0.066.
+      {"turn", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 73.0, 156.0, 0.13, 0.95, 0.13, 0.05}},
       // stand-wave (on 2026-12-15) waist: issue 6 target 2.8; measured 3.41; detect: issue 6 target 0.95; measured
       // 0.947; outliers: issue 6 target 0.01; measured 0.078.
       {"stand-wave", {2.9, 2.7, 3.9, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 90.0, 0.03, 0.9, 0.14, 0.05}},
@@ -72,7 +72,7 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // 113.3; outliers: issue 6 target 0.01; measured 0.036.
       {"clutter", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 70.0, 129.0, 0.03, 0.95, 0.1, 0.05}},
       // tour (on 2026-12-15) head: issue 6 target 2.9; measured 2.99; mm_core: issue 6 target 60.0; measured 77.0;
-      // mm_feet: issue 6 target 90.0; measured 182.5; swap: issue 6 target 0.03; measured 0.118; detect: issue 6 target
+      // mm_feet: issue 6 target 90.0; measured 183.1; swap: issue 6 target 0.03; measured 0.111; detect: issue 6 target
       // 0.95; measured 0.928; outliers: issue 6 target 0.01; measured 0.086.
       {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 87.0, 207.0, 0.17, 0.88, 0.15, 0.05}},
       // shadow (on 2026-12-15) mm_feet: issue 6 target 90.0; measured 111.3; outliers: issue 6 target 0.01; measured

@@ -236,12 +236,15 @@ std::array<std::optional<cv::Point>, 2> farthest_lower_pixels(const cv::Mat& mas
   return best;
 }
 
+bool tips_on_one_foot(const std::array<std::optional<cv::Point>, 2>& tips, double height_px) {
+  return tips[0] && tips[1] && cv::norm(*tips[0] - *tips[1]) < kOneFootSpanRatio * height_px;
+}
+
 std::array<std::optional<cv::Point>, 2> separate_feet(const cv::Mat& mask, const cv::Rect& bbox,
                                                       const std::array<std::optional<cv::Point>, 2>& tips,
                                                       double height_px) {
-  if (!tips[0] || !tips[1]) return tips;
+  if (!tips_on_one_foot(tips, height_px)) return tips;  // one tip on each foot (or a tip missing)
   const double separation_px = cv::norm(*tips[0] - *tips[1]);
-  if (separation_px >= kOneFootSpanRatio * height_px) return tips;  // one tip on each foot
   // The planted foot is the lower one; the lifted foot is the band's pixel farthest from it, if any lies beyond it.
   const cv::Point planted = tips[0]->y >= tips[1]->y ? *tips[0] : *tips[1];
   const int lowest_row = planted.y;

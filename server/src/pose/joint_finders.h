@@ -37,6 +37,10 @@ std::optional<cv::Point2d> intensity_edge_along(const cv::Mat& gray, const cv::P
 std::array<std::optional<cv::Point>, 2> farthest_lower_pixels(const cv::Mat& mask, const cv::Rect& bbox,
                                                               const cv::Point2d& com, int first_row);
 
+// Whether both tips lie within kOneFootSpanRatio body heights of each other, i.e. on one foot (false when either
+// is missing).
+bool tips_on_one_foot(const std::array<std::optional<cv::Point>, 2>& tips, double height_px);
+
 // Eq. 3.8/3.9 miss a lifted foot on the planted foot's side of x_com: the planted foot, lower, is farther from
 // the centre of mass on both sides, so both tips fall on it. When the tips lie within kOneFootSpanRatio body
 // heights of each other, the lower (planted) tip stays and the other becomes the pixel of the feet's band (the

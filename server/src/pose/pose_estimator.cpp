@@ -25,6 +25,7 @@ constexpr double kHeadStartRatio = 0.25;        // the march may start this far 
 constexpr double kHipGapPx = 1.0;               // the hip scan must not jump over to a hanging arm
 constexpr double kMinHeadRiseRatio = 0.2;       // the head top lies at least this far above the waist
 constexpr double kMinFootSpreadRatio = 0.12;    // feet closer than this (in x, of the height) may be one foot
+constexpr double kLegSpacingRatio = 0.12;       // the legs' spacing across, walking, body heights
 constexpr double kHeadWindowRatio = 0.06;       // half width of the head search around its column, body heights
 constexpr double kSideDepthRadiusRatio = 0.04;  // ROI radius of the left/right depth comparison
 constexpr double kFootDepthRaiseRatio = 0.12;   // feet: depth compared on the shin, this far above the foot
@@ -219,21 +220,45 @@ void move_feet_inward(cv::Point2d& a, cv::Point2d& b, double inset_px, double he
   image_right.x -= step_px;
 }
 
-// The feet's tips: seen from the front each leg's end below the gap between the legs, else eq. 3.8/3.9.
-std::array<std::optional<cv::Point>, 2> foot_tips(const Body& body, bool frontal) {
-  if (frontal) {
-    if (const auto legs = frontal_leg_tips(body.feet_mask, body.feet_bbox, body.regions.split_row, body.height_px)) {
-      return *legs;
-    }
-  }
-  return separate_feet(
-      body.feet_mask, body.feet_bbox,
-      farthest_lower_pixels(body.feet_mask, body.feet_bbox, body.com, body.regions.split_row),  // eq. 3.8, 3.9
-      body.height_px);
+// How the legs are seen, for the feet's tips.
+enum class LegView {
+  kFront,     // walking toward the camera: the legs side by side
+  kBackNear,  // walking away, near enough for the gap between the legs to show (legs_resolved)
+  kOther,     // from the side, diagonally, standing, or walking away far off
+};
+
+// Walking away, the gap between the legs (about kLegSpacingRatio of the height across, the feet's spacing) shows
+// once it is wider than both legs' edge fattening (pose/limb_finders.h). Farther off the split at the gap put both
+// tips on one leg (walk-away's swap rate 7.6 -> 14.5 % on seeds 101/102 without this limit).
+bool legs_resolved(double height_px) { return kLegSpacingRatio * height_px > 2.0 * LimbOptions{}.edge_fattening_px; }
+
+LegView leg_view(const std::optional<cv::Point2d>& heading, double height_px) {
+  if (walks_toward_camera(heading)) return LegView::kFront;
+  if (heading && heading->y > 0 && along_depth(*heading) && legs_resolved(height_px)) return LegView::kBackNear;
+  return LegView::kOther;
 }
 
-std::optional<Pair> find_feet(const Body& body, const PoseOptions& options, bool frontal) {
-  const std::array<std::optional<cv::Point>, 2> tips = foot_tips(body, frontal);
+// The feet's tips: seen from the front each leg's end below the gap between the legs, else eq. 3.8/3.9. Walking
+// away the far foot, higher in the image, ends its leg beside the near foot, nearer the centre of mass than the
+// near foot's inner edge: when eq. 3.8/3.9 put both tips on one foot, the legs are split at their gap instead
+// (walk-away's feet 6.81 -> 6.52 px and frames with a joint over 20 px 12.8 -> 11.4 % on seeds 201-203).
+std::array<std::optional<cv::Point>, 2> foot_tips(const Body& body, LegView view) {
+  const auto split_legs = [&body] {
+    return frontal_leg_tips(body.feet_mask, body.feet_bbox, body.regions.split_row, body.height_px);
+  };
+  if (view == LegView::kFront) {
+    if (const auto legs = split_legs()) return *legs;
+  }
+  const std::array<std::optional<cv::Point>, 2> tips =
+      farthest_lower_pixels(body.feet_mask, body.feet_bbox, body.com, body.regions.split_row);  // eq. 3.8, 3.9
+  if (view == LegView::kBackNear && tips_on_one_foot(tips, body.height_px)) {
+    if (const auto legs = split_legs()) return *legs;
+  }
+  return separate_feet(body.feet_mask, body.feet_bbox, tips, body.height_px);
+}
+
+std::optional<Pair> find_feet(const Body& body, const PoseOptions& options, LegView view) {
+  const std::array<std::optional<cv::Point>, 2> tips = foot_tips(body, view);
   const double radius_px = std::max(1.0, options.foot_radius_ratio * body.height_px);
   const int foot_rows = static_cast<int>(std::lround(options.foot_height_ratio * body.height_px));
   Pair feet;
@@ -469,10 +494,11 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
 
   // Level 4: the feet, left/right from the movement direction.
   if (max_level >= 4 && level == 3) {
-    // Walking toward the camera the legs are seen from the front, side by side. (Walking away the split put the
-    // feet nearer their truth too, 7.19 -> 7.05 px on seeds 301-308, but their labels swapped in 9.9 % of frames
-    // instead of 6.6, which is not understood yet; standing or walking across, the eq. 3.8/3.9 tips are kept.)
-    if (const std::optional<Pair> feet = find_feet(body, options_, walks_toward_camera(heading))) {
+    // Walking toward the camera the legs are seen from the front, side by side. Walking away they are split only
+    // where eq. 3.8/3.9 fail, near the camera (leg_view): split always, the labels swapped in 9.9 % of frames
+    // instead of 6.6 (seeds 301-308), most of them far off, where the gap between the legs closes. Standing or
+    // walking across, the eq. 3.8/3.9 tips are kept.
+    if (const std::optional<Pair> feet = find_feet(body, options_, leg_view(heading, body.height_px))) {
       const Pair sides = left_right(*feet, depth, vote_direction(side_heading), body.height_px, body,
                                     kFootDepthRaiseRatio, keepers == nullptr ? nullptr : &keepers->feet, side_heading);
       set(Keypoint::kFootLeft, sides[0]);

@@ -103,6 +103,13 @@ cv::Mat frontal_legs() {
   return mask;
 }
 
+TEST(TipsOnOneFoot, AreTipsWithinAFootsSpan) {
+  // A 100 px tall person: one foot spans 20 px.
+  EXPECT_TRUE(tips_on_one_foot({cv::Point(150, 199), cv::Point(165, 199)}, 100.0));
+  EXPECT_FALSE(tips_on_one_foot({cv::Point(150, 199), cv::Point(175, 199)}, 100.0));
+  EXPECT_FALSE(tips_on_one_foot({cv::Point(150, 199), std::nullopt}, 100.0));
+}
+
 TEST(FrontalLegTips, FollowEachLegDownFromTheGapBetweenThem) {
   const cv::Mat mask = frontal_legs();
   const cv::Rect bbox = cv::boundingRect(mask);

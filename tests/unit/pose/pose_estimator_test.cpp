@@ -473,6 +473,39 @@ TEST_F(PoseFixture, ATrackedPersonWhoDoesNotWalkIsLabelledAsFacingTheCamera) {
   }
 }
 
+TEST_F(PoseFixture, WalkingAwayNearTheCameraTheFarFootEndsItsOwnLeg) {
+  // Seen from the back, 162 px tall: the near (image-left) leg to the floor, its foot fattened under the far leg;
+  // the far (image-right) leg's foot, forward, ends higher. Eq. 3.8/3.9 put both tips on the near foot.
+  test::StickFigure figure;
+  figure.left_foot_centre = {152, 199};
+  figure.right_foot_centre = {170, 180};
+  cv::Mat mask = test::draw_stick_figure(figure);
+  cv::rectangle(mask, cv::Rect(144, 192, 28, 8), cv::Scalar(255), cv::FILLED);  // tips 27 px apart: one foot
+  const auto far_foot_found = [](const core::Skeleton& s) {
+    for (const Keypoint k : {Keypoint::kFootLeft, Keypoint::kFootRight}) {
+      if (s[k].found && cv::norm(s[k].pixel - cv::Point2d(170, 180)) < 5.0) return true;
+    }
+    return false;
+  };
+  EXPECT_FALSE(far_foot_found(estimate(mask)));  // no heading: the eq. 3.8/3.9 tips
+  // Walking away, 5 cm a frame: once the heading is measured the legs are split at their gap.
+  PoseOptions hand_made;
+  hand_made.foot_drop_ratio = 0.0;
+  hand_made.foot_inset_block_ratio = 0.0;
+  const PoseEstimator estimator{hand_made};
+  SideKeepers keepers;
+  core::Skeleton last;
+  for (int frame = 0; frame < 8; ++frame) {
+    const double disparity_px = geometry_.disparity_at_depth(3.5 + 0.05 * frame);
+    person_ = segment::silhouette_from_mask(mask, disparity_px, geometry_);
+    disparity_ = test::constant_disparity(geometry_.image_size, disparity_px);
+    depth_.emplace(disparity_, geometry_, stereo::StereoOptions{}, person_.mask);
+    last = estimator.estimate(person_, *depth_, Direction::kFrontToBack, &keepers);
+  }
+  EXPECT_TRUE(far_foot_found(last)) << last[Keypoint::kFootLeft].pixel << " " << last[Keypoint::kFootRight].pixel;
+  EXPECT_TRUE(keepers.heading.heading());
+}
+
 TEST_F(PoseFixture, ThreeDimensionsComeFromTheDisparityWithConfidence) {
   const cv::Mat mask = test::draw_stick_figure();
   PoseOptions options;
