@@ -51,7 +51,7 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // walk-right-left (on 2026-12-15) neck: issue 6 target 2.7; measured 2.71; mm_core: issue 6 target 60.0; measured
       // 64.5; mm_feet: issue 6 target 90.0; measured 116.7; outliers: issue 6 target 0.01; measured 0.065.
       {"walk-right-left", {2.9, 3.1, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 73.0, 132.0, 0.03, 0.95, 0.13, 0.05}},
-      // walk-toward (on 2026-12-15) feet: issue 6 target 7.0; measured 7.19; mm_core: issue 6 target 60.0; measured
+      // walk-toward (on 2026-12-15) feet: issue 6 target 7.0; measured 7.20; mm_core: issue 6 target 60.0; measured
       // 72.1; mm_feet: issue 6 target 90.0; measured 320.6; swap: issue 6 target 0.03; measured 0.034; outliers: issue
       // 6 target 0.01; measured 0.034; speed: issue 6 target 0.05; measured 0.051.
       {"walk-toward", {2.9, 2.7, 2.8, 3.7, 8.3, 8.0, 6.0, 5.0, 10.0, 82.0, 363.0, 0.09, 0.95, 0.1, 0.07}},

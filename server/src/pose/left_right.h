@@ -103,9 +103,9 @@ class HeadingTracker {
   // which otherwise guess.
   std::optional<cv::Point2d> side_heading() const;
   // The measured heading, else the early one: for the hips' votes (and the shoulders, which take the hips'
-  // sides). Walking away, the facing-the-camera guess swapped them until the heading was measured (walk-away's
-  // shoulders 4.43 -> 4.17 px on seeds 201-203); the entering assumption made them worse from the side
-  // (shoulders 3.49 -> 3.73 px on walk-left-right).
+  // sides), and for how the legs are seen (walking away near the camera they are split at their gap). Walking away, the
+  // facing-the-camera guess swapped them until the heading was measured (walk-away's shoulders 4.43 -> 4.17 px on seeds
+  // 201-203); the entering assumption made them worse from the side (shoulders 3.49 -> 3.73 px on walk-left-right).
   std::optional<cv::Point2d> measured_or_early_heading() const;
   bool empty() const { return track_.empty(); }
   // person_box: the person's first box; matchable: where the matcher gives disparities (stereo::matchable_area).

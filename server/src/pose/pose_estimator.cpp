@@ -472,8 +472,9 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
     }
   }
 
-  // The heading for left/right, from the person's track (their centre at their disparity).
-  std::optional<cv::Point2d> heading, side_heading, hip_heading;
+  // The heading for left/right, from the person's track (their centre at their disparity): measured, with the
+  // early one along the depth (known_heading), and with the entering guess too (side_heading, the feet's votes).
+  std::optional<cv::Point2d> heading, side_heading, known_heading;
   if (keepers != nullptr && person.disparity_px > 0) {
     if (keepers->heading.empty()) {
       keepers->heading.assume_entering(
@@ -482,7 +483,7 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
     keepers->heading.observe(depth.geometry().reproject(person.com_px, person.disparity_px));
     heading = keepers->heading.heading();
     side_heading = keepers->heading.side_heading();
-    hip_heading = keepers->heading.measured_or_early_heading();
+    known_heading = keepers->heading.measured_or_early_heading();
   }
 
   // The side votes take a person the heading tracker does not see walking as standing (facing the camera),
@@ -498,7 +499,7 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
     // where eq. 3.8/3.9 fail, near the camera (leg_view): split always, the labels swapped in 9.9 % of frames
     // instead of 6.6 (seeds 301-308), most of them far off, where the gap between the legs closes. Standing or
     // walking across, the eq. 3.8/3.9 tips are kept.
-    if (const std::optional<Pair> feet = find_feet(body, options_, leg_view(heading, body.height_px))) {
+    if (const std::optional<Pair> feet = find_feet(body, options_, leg_view(known_heading, body.height_px))) {
       const Pair sides = left_right(*feet, depth, vote_direction(side_heading), body.height_px, body,
                                     kFootDepthRaiseRatio, keepers == nullptr ? nullptr : &keepers->feet, side_heading);
       set(Keypoint::kFootLeft, sides[0]);
@@ -510,8 +511,8 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   // Level 5: the hips.
   if (max_level >= 5 && level == 4) {
     if (const std::optional<Pair> hips = find_hips(body, options_, direction)) {
-      const Pair sides = left_right(*hips, depth, vote_direction(hip_heading), body.height_px, body, 0.0,
-                                    keepers == nullptr ? nullptr : &keepers->hips, hip_heading);
+      const Pair sides = left_right(*hips, depth, vote_direction(known_heading), body.height_px, body, 0.0,
+                                    keepers == nullptr ? nullptr : &keepers->hips, known_heading);
       set(Keypoint::kHipLeft, sides[0]);
       set(Keypoint::kHipRight, sides[1]);
       level = 5;
