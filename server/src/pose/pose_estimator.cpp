@@ -207,6 +207,11 @@ bool walks_toward_camera(const std::optional<cv::Point2d>& heading) {
   return heading && heading->y < 0 && along_depth(*heading);
 }
 
+// Walking away from the camera more than across it.
+bool walks_away_from_camera(const std::optional<cv::Point2d>& heading) {
+  return heading && heading->y > 0 && along_depth(*heading);
+}
+
 // Seen from the front or back the outermost foot pixels of eq. 3.8/3.9 lie in the SAD window's fattening: the feet
 // move toward each other by inset_px, at most a quarter of their spread (they never cross), unless they are too
 // close together to be told apart.
@@ -234,7 +239,7 @@ bool legs_resolved(double height_px) { return kLegSpacingRatio * height_px > 2.0
 
 LegView leg_view(const std::optional<cv::Point2d>& heading, double height_px) {
   if (walks_toward_camera(heading)) return LegView::kFront;
-  if (heading && heading->y > 0 && along_depth(*heading) && legs_resolved(height_px)) return LegView::kBackNear;
+  if (walks_away_from_camera(heading) && legs_resolved(height_px)) return LegView::kBackNear;
   return LegView::kOther;
 }
 
