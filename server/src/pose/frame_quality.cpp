@@ -7,6 +7,7 @@
 
 #include "core/check.h"
 #include "pose/moments.h"
+#include "segment/silhouette.h"
 #include "stereo/matcher.h"
 
 namespace smc::pose {
@@ -63,6 +64,16 @@ double one_if_nan(double value) { return std::isfinite(value) ? value : 1.0; }
 // near 0 while the head and the trunk are still right (dropping them cost 6-8 points of detection on
 // walk-right-left seed 13); the quality takes the share whole.
 constexpr double kMinInViewFactor = 0.3;
+
+// Drops the joints that model_level does not have, and sets the skeleton's level to it.
+void keep_only_level(core::Skeleton& skeleton, int model_level) {
+  const std::span<const Keypoint> kept = core::keypoints_of_level(model_level);
+  for (int i = 0; i < core::kKeypointCount; ++i) {
+    const auto k = static_cast<Keypoint>(i);
+    if (std::find(kept.begin(), kept.end(), k) == kept.end()) skeleton[k].found = false;
+  }
+  skeleton.model_level = model_level;
+}
 
 }  // namespace
 
@@ -186,11 +197,7 @@ void FrameQuality::choose_level(core::Skeleton& skeleton, const segment::Silhoue
   // too (measured: detection fell by 2-5 % in tour, turn, walk-away). An explicit level is what was asked for.
   if (options_.model_level != 0 || skeleton.model_level <= kReportLevel3) return;
   if (!(quality < options_.min_frame_quality)) return;
-  const std::span<const Keypoint> kept = core::keypoints_of_level(kReportLevel3);
-  for (int i = 0; i < core::kKeypointCount; ++i) {
-    const auto k = static_cast<Keypoint>(i);
-    if (std::find(kept.begin(), kept.end(), k) == kept.end()) skeleton[k].found = false;
-  }
+  keep_only_level(skeleton, kReportLevel3);
   // Level 3 needs its lower bone end (report 3.4): the lower body's centre column at the lowest row.
   const BodyRegions regions = body_regions(person.mask, person.bbox & cv::Rect(cv::Point(), person.mask.size()));
   core::KeypointEstimate& end = skeleton[Keypoint::kLowerEnd];
@@ -204,21 +211,6 @@ void FrameQuality::choose_level(core::Skeleton& skeleton, const segment::Silhoue
     end.depth = core::DepthSource::kBodyDepth;
   }
   end.confidence = waist.confidence * quality;
-  skeleton.model_level = kReportLevel3;
-}
-
-double FrameQuality::silhouette_height_m(const segment::Silhouette& person, const cv::Rect& box) const {
-  if (!(person.depth_m > 0) || geometry_.focal_px <= 0) return core::kNaN;
-  return box.height * person.depth_m / geometry_.focal_px;
-}
-
-void FrameQuality::keep_centre_only(core::Skeleton& skeleton) {
-  const std::span<const Keypoint> kept = core::keypoints_of_level(kCentreLevel);
-  for (int i = 0; i < core::kKeypointCount; ++i) {
-    const auto k = static_cast<Keypoint>(i);
-    if (std::find(kept.begin(), kept.end(), k) == kept.end()) skeleton[k].found = false;
-  }
-  skeleton.model_level = kCentreLevel;
 }
 
 FrameMeasures FrameQuality::apply(core::Skeleton& skeleton, const segment::Silhouette& person,
@@ -244,7 +236,7 @@ FrameMeasures FrameQuality::apply(core::Skeleton& skeleton, const segment::Silho
     const cv::Rect matchable = stereo::matchable_area(person.mask.size(), stereo_, person.disparity_px);
     const int cut_px = cut_off_px(person.mask, box, matchable);
     m.in_view = 1.0 - std::min(1.0, static_cast<double>(cut_px) / box.height);
-    limb_only = cut_px > 0 && silhouette_height_m(person, box) < options_.min_cut_height_m;
+    limb_only = cut_px > 0 && segment::silhouette_height_m(person, geometry_) < options_.min_cut_height_m;
   }
 
   double innovation_sum = 0;
@@ -265,7 +257,7 @@ FrameMeasures FrameQuality::apply(core::Skeleton& skeleton, const segment::Silho
     joint.confidence = std::clamp(joint.confidence * std::max(kMinInViewFactor, one_if_nan(m.in_view)), 0.0, 1.0);
   }
   if (limb_only) {
-    keep_centre_only(skeleton);
+    keep_only_level(skeleton, kCentreLevel);
   } else {
     choose_level(skeleton, person, skeleton.quality);
   }

@@ -99,9 +99,6 @@ class FrameQuality {
   double limb_length_m(const core::Skeleton& skeleton, core::Keypoint joint, double depth_m) const;
   double score_limbs(core::Skeleton& skeleton, double depth_m);
   void choose_level(core::Skeleton& skeleton, const segment::Silhouette& person, double quality) const;
-  // The silhouette's height in metres at the person's depth; NaN without a depth.
-  double silhouette_height_m(const segment::Silhouette& person, const cv::Rect& box) const;
-  static void keep_centre_only(core::Skeleton& skeleton);
 
   PoseOptions options_;
   stereo::StereoOptions stereo_;

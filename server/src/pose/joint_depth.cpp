@@ -99,16 +99,16 @@ double JointDepth::side_offset_m(Keypoint k) const {
   }
   // Standing still there is no heading: which side is nearer is unknown, so none is moved.
   if (!trunk_.heading_xz || !centre_depth_m_) return 0.0;
-  const double height_m = trunk_.height_px * *centre_depth_m_ / depth_.geometry().focal_px;
   // The person's left axis on the floor is (-heading.z, heading.x) (pose/left_right.h): its z part is heading.x.
-  return sign * half_width_ratio * height_m * trunk_.heading_xz->x;
+  return sign * half_width_ratio * trunk_height_m() * trunk_.heading_xz->x;
 }
+
+double JointDepth::trunk_height_m() const { return trunk_.height_px * *centre_depth_m_ / depth_.geometry().focal_px; }
 
 double JointDepth::forward_offset_m(Keypoint k) const {
   if (k != Keypoint::kHead || !centre_depth_m_) return 0.0;
   const double facing_z = trunk_.heading_xz ? trunk_.heading_xz->y : -view_without_heading(trunk_);
-  const double height_m = trunk_.height_px * *centre_depth_m_ / depth_.geometry().focal_px;
-  return facing_z * options_.head_forward_ratio * height_m;
+  return facing_z * options_.head_forward_ratio * trunk_height_m();
 }
 
 std::optional<double> JointDepth::leg_depth_m(Keypoint k, const cv::Point2d& pixel) const {

@@ -61,6 +61,7 @@ class JointDepth {
  private:
   double side_offset_m(core::Keypoint k) const;     // z offset of a left/right trunk joint
   double forward_offset_m(core::Keypoint k) const;  // z offset of the head ahead of the neck
+  double trunk_height_m() const;                    // the body's height at the centre line's depth (set)
   std::optional<double> leg_depth_m(core::Keypoint k, const cv::Point2d& pixel) const;
 
   const PoseOptions& options_;

@@ -154,7 +154,7 @@ bool Segmenter::still_person_seed(const cv::Mat& left_gray, const cv::Mat& dispa
 
 bool Segmenter::plausible_still_person(const Silhouette& person, const Seed& seed) const {
   // The detector's false alarms (a door, a coat stand) have a silhouette of the wrong size, or elsewhere.
-  const double height_m = person.bbox.height * person.depth_m / geometry_.focal_px;
+  const double height_m = silhouette_height_m(person, geometry_);
   return seed.person_box.contains(cv::Point(static_cast<int>(person.com_px.x), static_cast<int>(person.com_px.y))) &&
          height_m >= kShortestStillPersonM && height_m <= kTallestPersonM + kPersonHeightSlackM;
 }

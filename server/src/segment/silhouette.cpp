@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/check.h"
+#include "core/result.h"
 #include "segment/mask_stats.h"
 #include "stereo/matcher.h"
 
@@ -43,6 +44,11 @@ std::optional<double> robust_disparity(const cv::Mat& disparity16, const cv::Mat
   }
   if (weight <= 0) return static_cast<double>(band.low16) / stereo::kDisparityScale;  // unreachable for count > 0
   return sum / weight / stereo::kDisparityScale;
+}
+
+double silhouette_height_m(const Silhouette& silhouette, const stereo::RectifiedGeometry& geometry) {
+  if (!(silhouette.depth_m > 0) || geometry.focal_px <= 0) return core::kNaN;
+  return silhouette.bbox.height * silhouette.depth_m / geometry.focal_px;
 }
 
 Silhouette silhouette_from_mask(const cv::Mat& mask, double disparity_px, const stereo::RectifiedGeometry& geometry) {

@@ -25,6 +25,9 @@ void describe_mask(const cv::Mat& mask, const cv::Rect& roi, Silhouette& silhoue
 std::optional<double> robust_disparity(const cv::Mat& disparity16, const cv::Mat& mask, const cv::Rect& roi,
                                        const DisparityBand& band, std::vector<int>& histogram);
 
+// The silhouette's height in metres at its depth (its box's rows); NaN without a depth.
+double silhouette_height_m(const Silhouette& silhouette, const stereo::RectifiedGeometry& geometry);
+
 // A silhouette from a hand-made or externally segmented mask with a known disparity (tests, tools).
 Silhouette silhouette_from_mask(const cv::Mat& mask, double disparity_px, const stereo::RectifiedGeometry& geometry);
 
