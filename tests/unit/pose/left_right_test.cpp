@@ -253,6 +253,9 @@ TEST(HeadingTracker, WalkingAwayTellsTheSidesAfterTwoSteps) {
   EXPECT_DOUBLE_EQ(tracker.side_heading()->y, 1.0);
 }
 
+// The matchable area of a 320x240 view for a person at disparity 8: columns 12-315.
+const cv::Rect kMatchable = stereo::matchable_area(cv::Size(320, 240), stereo::StereoOptions{}, 8.0);
+
 TEST(HeadingTracker, TheHipsTakeTheEarlyHeadingButNotTheAssumedOne) {
   // Walking away: after two steps the hips know the person shows the back, as the feet do.
   HeadingTracker away;
@@ -262,8 +265,7 @@ TEST(HeadingTracker, TheHipsTakeTheEarlyHeadingButNotTheAssumedOne) {
   EXPECT_DOUBLE_EQ(away.measured_or_early_heading()->y, 1.0);
   // First seen at the left edge: the feet assume the person walks in, the hips do not.
   HeadingTracker entering;
-  entering.assume_entering(cv::Rect(13, 70, 60, 140),
-                           stereo::matchable_area(cv::Size(320, 240), stereo::StereoOptions{}, 8.0));
+  entering.assume_entering(cv::Rect(13, 70, 60, 140), kMatchable);
   entering.observe({-1.8, 0.2, 3.5});
   ASSERT_TRUE(entering.side_heading());
   EXPECT_FALSE(entering.measured_or_early_heading());
@@ -278,9 +280,6 @@ TEST(HeadingTracker, OneGlitchedDepthIsNoEarlyHeading) {
     EXPECT_FALSE(tracker.side_heading()) << "frame " << frame;
   }
 }
-
-// The matchable area of a 320x240 view for a person at disparity 8: columns 12-315.
-const cv::Rect kMatchable = stereo::matchable_area(cv::Size(320, 240), stereo::StereoOptions{}, 8.0);
 
 TEST(HeadingTracker, APersonFirstSeenAtTheLeftEdgeIsAssumedToWalkIn) {
   HeadingTracker tracker;

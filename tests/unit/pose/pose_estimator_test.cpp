@@ -19,22 +19,26 @@ constexpr double kStickFigureHeightPx = 162.0;  // the stick figure's extent alo
 
 class PoseFixture : public ::testing::Test {
  protected:
-  // The person of mask at kPersonPx, and the depth look-up over the fixture's disparity (constant unless set).
-  void prepare(const cv::Mat& mask) {
-    person_ = segment::silhouette_from_mask(mask, kPersonPx, geometry_);
-    if (disparity_.empty()) disparity_ = test::constant_disparity(geometry_.image_size, kPersonPx);
+  // The person of mask at disparity_px, and the depth look-up over the fixture's disparity (constant at
+  // disparity_px unless set).
+  void prepare(const cv::Mat& mask, double disparity_px = kPersonPx) {
+    person_ = segment::silhouette_from_mask(mask, disparity_px, geometry_);
+    if (disparity_.empty()) disparity_ = test::constant_disparity(geometry_.image_size, disparity_px);
     depth_.emplace(disparity_, geometry_, stereo::StereoOptions{}, person_.mask);
+  }
+
+  // Hand-made silhouettes keep their soles (no floor was removed) and have no SAD fattening: the feet stay
+  // where they are drawn.
+  static PoseOptions hand_made(PoseOptions options = {}) {
+    options.foot_drop_ratio = 0.0;
+    options.foot_inset_block_ratio = 0.0;
+    return options;
   }
 
   core::Skeleton estimate(const cv::Mat& mask, const PoseOptions& options = {},
                           Direction direction = Direction::kStationary) {
     prepare(mask);
-    // Hand-made silhouettes keep their soles (no floor was removed) and have no SAD fattening: the feet stay
-    // where they are drawn.
-    PoseOptions hand_made = options;
-    hand_made.foot_drop_ratio = 0.0;
-    hand_made.foot_inset_block_ratio = 0.0;
-    return PoseEstimator(hand_made).estimate(person_, *depth_, direction);
+    return PoseEstimator(hand_made(options)).estimate(person_, *depth_, direction);
   }
 
   // As the segmentation gives it: the mask, and feet_mask with the rows the floor removal took restored (a
@@ -43,9 +47,7 @@ class PoseFixture : public ::testing::Test {
     prepare(mask);
     person_.feet_mask = feet_mask;
     person_.feet_bbox = cv::boundingRect(feet_mask);
-    PoseOptions hand_made;
-    hand_made.foot_inset_block_ratio = 0.0;
-    return PoseEstimator(hand_made).estimate(person_, *depth_, Direction::kStationary);
+    return PoseEstimator(hand_made()).estimate(person_, *depth_, Direction::kStationary);
   }
 
   PoseOptions forced(int level) const {
@@ -489,17 +491,13 @@ TEST_F(PoseFixture, WalkingAwayNearTheCameraTheFarFootEndsItsOwnLeg) {
   };
   EXPECT_FALSE(far_foot_found(estimate(mask)));  // no heading: the eq. 3.8/3.9 tips
   // Walking away, 5 cm a frame: once the heading is measured the legs are split at their gap.
-  PoseOptions hand_made;
-  hand_made.foot_drop_ratio = 0.0;
-  hand_made.foot_inset_block_ratio = 0.0;
-  const PoseEstimator estimator{hand_made};
+  const PoseEstimator estimator{hand_made()};
   SideKeepers keepers;
   core::Skeleton last;
   for (int frame = 0; frame < 8; ++frame) {
     const double disparity_px = geometry_.disparity_at_depth(3.5 + 0.05 * frame);
-    person_ = segment::silhouette_from_mask(mask, disparity_px, geometry_);
     disparity_ = test::constant_disparity(geometry_.image_size, disparity_px);
-    depth_.emplace(disparity_, geometry_, stereo::StereoOptions{}, person_.mask);
+    prepare(mask, disparity_px);
     last = estimator.estimate(person_, *depth_, Direction::kFrontToBack, &keepers);
   }
   EXPECT_TRUE(far_foot_found(last)) << last[Keypoint::kFootLeft].pixel << " " << last[Keypoint::kFootRight].pixel;
