@@ -42,49 +42,49 @@ struct Bounds {
 constexpr Bounds kIssue6 = {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 90.0, 0.03, 0.95, 0.01, 0.05};
 
 // Per scenario the bound asserted: the issue's target where it is met, else a regression bound just above the
-// value measured (see each row's comment: issue 6 target; measured on 2026-12-14, seeds 101 and 102).
+// value measured (see each row's comment: issue 6 target; measured on 2026-12-22, seeds 101 and 102).
 const std::map<std::string, Bounds>& scenario_bounds() {
   static const std::map<std::string, Bounds> bounds = {
-      // walk-left-right (on 2026-12-15) mm_feet: issue 6 target 90.0; measured 109.3; outliers: issue 6 target 0.01;
-      // measured 0.042.
-      {"walk-left-right", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 124.0, 0.03, 0.95, 0.11, 0.05}},
-      // walk-right-left (on 2026-12-15) neck: issue 6 target 2.7; measured 2.71; mm_core: issue 6 target 60.0; measured
-      // 64.5; mm_feet: issue 6 target 90.0; measured 116.7; outliers: issue 6 target 0.01; measured 0.065.
-      {"walk-right-left", {2.9, 3.1, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 73.0, 132.0, 0.03, 0.95, 0.13, 0.05}},
-      // walk-toward (on 2026-12-15) feet: issue 6 target 7.0; measured 7.20; mm_core: issue 6 target 60.0; measured
+      // walk-left-right (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 108.6; outliers: issue 6 target 0.01;
+      // measured 0.036.
+      {"walk-left-right", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 123.0, 0.03, 0.95, 0.1, 0.05}},
+      // walk-right-left (on 2026-12-22) neck: issue 6 target 2.7; measured 2.71; mm_core: issue 6 target 60.0; measured
+      // 62.0; mm_feet: issue 6 target 90.0; measured 117.0; outliers: issue 6 target 0.01; measured 0.065.
+      {"walk-right-left", {2.9, 3.1, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 71.0, 133.0, 0.03, 0.95, 0.13, 0.05}},
+      // walk-toward (on 2026-12-22) feet: issue 6 target 7.0; measured 7.20; mm_core: issue 6 target 60.0; measured
       // 72.1; mm_feet: issue 6 target 90.0; measured 320.6; swap: issue 6 target 0.03; measured 0.034; outliers: issue
       // 6 target 0.01; measured 0.034; speed: issue 6 target 0.05; measured 0.051.
       {"walk-toward", {2.9, 2.7, 2.8, 3.7, 8.3, 8.0, 6.0, 5.0, 10.0, 82.0, 363.0, 0.09, 0.95, 0.1, 0.07}},
-      // walk-away (on 2026-12-15) head: issue 6 target 2.9; measured 3.90; neck: issue 6 target 2.7; measured 2.86;
-      // mm_core: issue 6 target 60.0; measured 88.7; mm_feet: issue 6 target 90.0; measured 266.3; swap: issue 6 target
+      // walk-away (on 2026-12-22) head: issue 6 target 2.9; measured 3.90; neck: issue 6 target 2.7; measured 2.86;
+      // mm_core: issue 6 target 60.0; measured 88.7; mm_feet: issue 6 target 90.0; measured 265.8; swap: issue 6 target
       // 0.03; measured 0.090; outliers: issue 6 target 0.01; measured 0.130.
       {"walk-away", {4.5, 3.3, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 101.0, 301.0, 0.14, 0.95, 0.2, 0.05}},
-      // walk-diagonal (on 2026-12-15) mm_core: issue 6 target 60.0; measured 77.1; mm_feet: issue 6 target 90.0;
-      // measured 190.0; swap: issue 6 target 0.03; measured 0.133; outliers: issue 6 target 0.01; measured 0.083.
+      // walk-diagonal (on 2026-12-22) mm_core: issue 6 target 60.0; measured 77.2; mm_feet: issue 6 target 90.0;
+      // measured 189.7; swap: issue 6 target 0.03; measured 0.133; outliers: issue 6 target 0.01; measured 0.083.
       {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 88.0, 215.0, 0.19, 0.95, 0.15, 0.05}},
-      // turn (on 2026-12-15) mm_core: issue 6 target 60.0; measured 64.2; mm_feet: issue 6 target 90.0; measured 137.9;
-      // swap: issue 6 target 0.03; measured 0.075; outliers: issue 6 target 0.01; measured 0.066.
-      {"turn", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 73.0, 156.0, 0.13, 0.95, 0.13, 0.05}},
-      // stand-wave (on 2026-12-15) waist: issue 6 target 2.8; measured 3.41; detect: issue 6 target 0.95; measured
+      // turn (on 2026-12-22) mm_core: issue 6 target 60.0; measured 61.6; mm_feet: issue 6 target 90.0; measured 137.6;
+      // swap: issue 6 target 0.03; measured 0.075; outliers: issue 6 target 0.01; measured 0.064.
+      {"turn", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 70.0, 156.0, 0.13, 0.95, 0.13, 0.05}},
+      // stand-wave (on 2026-12-22) waist: issue 6 target 2.8; measured 3.41; detect: issue 6 target 0.95; measured
       // 0.947; outliers: issue 6 target 0.01; measured 0.078.
       {"stand-wave", {2.9, 2.7, 3.9, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 90.0, 0.03, 0.9, 0.14, 0.05}},
-      // clutter (on 2026-12-15) mm_core: issue 6 target 60.0; measured 61.4; mm_feet: issue 6 target 90.0; measured
-      // 113.3; outliers: issue 6 target 0.01; measured 0.036.
-      {"clutter", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 70.0, 129.0, 0.03, 0.95, 0.1, 0.05}},
-      // tour (on 2026-12-15) head: issue 6 target 2.9; measured 2.99; mm_core: issue 6 target 60.0; measured 77.0;
-      // mm_feet: issue 6 target 90.0; measured 183.1; swap: issue 6 target 0.03; measured 0.111; detect: issue 6 target
-      // 0.95; measured 0.928; outliers: issue 6 target 0.01; measured 0.086.
-      {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 87.0, 207.0, 0.17, 0.88, 0.15, 0.05}},
-      // shadow (on 2026-12-15) mm_feet: issue 6 target 90.0; measured 111.3; outliers: issue 6 target 0.01; measured
+      // clutter (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 112.0; outliers: issue 6 target 0.01; measured
+      // 0.036.
+      {"clutter", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 127.0, 0.03, 0.95, 0.1, 0.05}},
+      // tour (on 2026-12-22) head: issue 6 target 2.9; measured 2.98; mm_core: issue 6 target 60.0; measured 75.5;
+      // mm_feet: issue 6 target 90.0; measured 182.9; swap: issue 6 target 0.03; measured 0.111; detect: issue 6 target
+      // 0.95; measured 0.928; outliers: issue 6 target 0.01; measured 0.085.
+      {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 86.0, 207.0, 0.17, 0.88, 0.15, 0.05}},
+      // shadow (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 109.0; outliers: issue 6 target 0.01; measured
       // 0.060.
-      {"shadow", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 126.0, 0.03, 0.95, 0.12, 0.05}},
-      // near-wall (on 2026-12-15) head: issue 6 target 2.9; measured 5.75; neck: issue 6 target 2.7; measured 5.85;
-      // waist: issue 6 target 2.8; measured 13.98; hips: issue 6 target 3.7; measured 5.61; feet: issue 6 target 7.0;
-      // measured 14.06; feet_lr: issue 6 target 8.0; measured 17.06; knees: issue 6 target 6.0; measured 9.86;
-      // shoulders: issue 6 target 5.0; measured 9.10; hands: issue 6 target 10.0; measured 21.77; mm_core: issue 6
-      // target 60.0; measured 206.7; mm_feet: issue 6 target 90.0; measured 242.9; swap: issue 6 target 0.03; measured
-      // 0.197; detect: issue 6 target 0.95; measured 0.796; outliers: issue 6 target 0.01; measured 0.869.
-      {"near-wall", {6.6, 6.7, 16.1, 6.4, 16.2, 19.6, 11.3, 10.5, 25.0, 234.0, 275.0, 0.25, 0.75, 0.93, 0.05}},
+      {"shadow", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 124.0, 0.03, 0.95, 0.12, 0.05}},
+      // near-wall (on 2026-12-22) head: issue 6 target 2.9; measured 5.75; neck: issue 6 target 2.7; measured 6.30;
+      // waist: issue 6 target 2.8; measured 14.15; hips: issue 6 target 3.7; measured 5.56; feet: issue 6 target 7.0;
+      // measured 14.07; feet_lr: issue 6 target 8.0; measured 17.06; knees: issue 6 target 6.0; measured 9.86;
+      // shoulders: issue 6 target 5.0; measured 9.08; hands: issue 6 target 10.0; measured 21.68; mm_core: issue 6
+      // target 60.0; measured 220.4; mm_feet: issue 6 target 90.0; measured 241.8; swap: issue 6 target 0.03; measured
+      // 0.197; detect: issue 6 target 0.95; measured 0.796; outliers: issue 6 target 0.01; measured 0.863.
+      {"near-wall", {6.6, 7.2, 16.2, 6.4, 16.1, 19.5, 11.3, 10.4, 24.8, 249.0, 274.0, 0.25, 0.75, 0.93, 0.05}},
   };
   return bounds;
 }

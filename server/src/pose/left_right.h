@@ -99,8 +99,9 @@ class HeadingTracker {
   // Before a heading is measured: toward or away from the camera ((0, -1) or (0, 1)) when the centre has moved
   // steadily along the depth over the track's first steps, for side_heading.
   std::optional<cv::Point2d> early_depth_heading() const;
-  // The measured heading, else the early one, else the assumed one: for the feet's left/right votes only,
-  // which otherwise guess.
+  // The measured heading, else the early one, else the assumed one: for the feet's left/right votes, which
+  // otherwise guess, and for the trunk's depth model (pose/joint_depth.h), which otherwise takes a walker entering
+  // the view to face the camera.
   std::optional<cv::Point2d> side_heading() const;
   // The measured heading, else the early one: for the hips' votes (and the shoulders, which take the hips'
   // sides), and for how the legs are seen (walking away near the camera they are split at their gap). Walking away, the

@@ -578,11 +578,14 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   skeleton.model_level = level;
   std::optional<JointDepth> body_parts;
   if (options_.trunk_depth_from_torso) {
+    // The depth model takes the entering guess too: a walker first seen cut by the view's edge was otherwise
+    // taken to face the camera for the half second before the heading is measured, the trunk's centre line 0.08 m
+    // behind the surface instead of 0.15 m, and their first frames' waist 0.13 m too near (seeds 201-203).
     body_parts.emplace(
         options_, depth,
         TrunkInputs{level >= 3 ? std::optional<cv::Point2d>(point(Keypoint::kNeck)) : std::nullopt,
                     level >= 3 ? std::optional<cv::Point2d>(point(Keypoint::kHead)) : std::nullopt,
-                    point(Keypoint::kWaist), body.com, body.height_px, person.disparity_px, direction, heading});
+                    point(Keypoint::kWaist), body.com, body.height_px, person.disparity_px, direction, side_heading});
   }
   for (const Keypoint k : core::keypoints_of_level(level)) {
     emit(skeleton, k, point(k), person, depth, options_.joint_depth_offset_m, body_parts ? &*body_parts : nullptr);

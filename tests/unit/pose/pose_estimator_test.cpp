@@ -504,6 +504,29 @@ TEST_F(PoseFixture, WalkingAwayNearTheCameraTheFarFootEndsItsOwnLeg) {
   EXPECT_TRUE(keepers.heading.heading());
 }
 
+TEST_F(PoseFixture, AWalkerFirstSeenAtTheViewsEdgeIsSeenFromTheSideInDepth) {
+  // The first frame of a track, no heading measured yet. Cut by the matchable area's left edge, the person is
+  // assumed to walk in: the trunk's centre line lies its half width behind the surface, as seen from the side.
+  // Inside the view they are taken to face the camera: its half depth.
+  PoseOptions options = hand_made();
+  options.head_depth_weight = 0.0;  // the torso's band alone: the same offset for the waist in both views
+  const cv::Mat inside = test::draw_stick_figure();
+  const cv::Rect matchable = stereo::matchable_area(geometry_.image_size, stereo::StereoOptions{}, kPersonPx);
+  const int shift_px = cv::boundingRect(inside).x - matchable.x;
+  cv::Mat at_edge = cv::Mat::zeros(inside.size(), CV_8UC1);
+  inside.colRange(shift_px, inside.cols).copyTo(at_edge.colRange(0, inside.cols - shift_px));
+  const auto first_frame_waist_z = [&](const cv::Mat& mask) {
+    prepare(mask);
+    SideKeepers keepers;
+    const core::Skeleton s = PoseEstimator(options).estimate(person_, *depth_, Direction::kStationary, &keepers);
+    EXPECT_TRUE(s[Keypoint::kWaist].found);
+    return s[Keypoint::kWaist].position_m.z;
+  };
+  const double surface_m = geometry_.depth_at_disparity(kPersonPx);
+  EXPECT_NEAR(first_frame_waist_z(at_edge), surface_m + options.trunk_half_width_m, 1e-6);
+  EXPECT_NEAR(first_frame_waist_z(inside), surface_m + options.trunk_half_depth_m, 1e-6);
+}
+
 TEST_F(PoseFixture, ThreeDimensionsComeFromTheDisparityWithConfidence) {
   const cv::Mat mask = test::draw_stick_figure();
   PoseOptions options;
