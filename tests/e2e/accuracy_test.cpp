@@ -49,8 +49,8 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // measured 0.036.
       {"walk-left-right", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 123.0, 0.03, 0.95, 0.1, 0.05}},
       // walk-right-left (on 2026-12-22) neck: issue 6 target 2.7; measured 2.71; mm_core: issue 6 target 60.0; measured
-      // 62.0; mm_feet: issue 6 target 90.0; measured 117.0; outliers: issue 6 target 0.01; measured 0.065.
-      {"walk-right-left", {2.9, 3.1, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 71.0, 133.0, 0.03, 0.95, 0.13, 0.05}},
+      // 60.2; mm_feet: issue 6 target 90.0; measured 117.0; outliers: issue 6 target 0.01; measured 0.065.
+      {"walk-right-left", {2.9, 3.1, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 69.0, 133.0, 0.03, 0.95, 0.13, 0.05}},
       // walk-toward (on 2026-12-22) feet: issue 6 target 7.0; measured 7.20; mm_core: issue 6 target 60.0; measured
       // 72.1; mm_feet: issue 6 target 90.0; measured 320.6; swap: issue 6 target 0.03; measured 0.034; outliers: issue
       // 6 target 0.01; measured 0.034; speed: issue 6 target 0.05; measured 0.051.
@@ -62,7 +62,7 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // walk-diagonal (on 2026-12-22) mm_core: issue 6 target 60.0; measured 77.2; mm_feet: issue 6 target 90.0;
       // measured 189.7; swap: issue 6 target 0.03; measured 0.133; outliers: issue 6 target 0.01; measured 0.083.
       {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 88.0, 215.0, 0.19, 0.95, 0.15, 0.05}},
-      // turn (on 2026-12-22) mm_core: issue 6 target 60.0; measured 61.6; mm_feet: issue 6 target 90.0; measured 137.6;
+      // turn (on 2026-12-22) mm_core: issue 6 target 60.0; measured 61.7; mm_feet: issue 6 target 90.0; measured 137.6;
       // swap: issue 6 target 0.03; measured 0.075; outliers: issue 6 target 0.01; measured 0.064.
       {"turn", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 70.0, 156.0, 0.13, 0.95, 0.13, 0.05}},
       // stand-wave (on 2026-12-22) waist: issue 6 target 2.8; measured 3.41; detect: issue 6 target 0.95; measured
@@ -76,15 +76,15 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // 0.95; measured 0.928; outliers: issue 6 target 0.01; measured 0.085.
       {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 86.0, 207.0, 0.17, 0.88, 0.15, 0.05}},
       // shadow (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 109.0; outliers: issue 6 target 0.01; measured
-      // 0.060.
+      // 0.054.
       {"shadow", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 124.0, 0.03, 0.95, 0.12, 0.05}},
       // near-wall (on 2026-12-22) head: issue 6 target 2.9; measured 5.75; neck: issue 6 target 2.7; measured 6.30;
       // waist: issue 6 target 2.8; measured 14.15; hips: issue 6 target 3.7; measured 5.56; feet: issue 6 target 7.0;
       // measured 14.07; feet_lr: issue 6 target 8.0; measured 17.06; knees: issue 6 target 6.0; measured 9.86;
-      // shoulders: issue 6 target 5.0; measured 9.08; hands: issue 6 target 10.0; measured 21.68; mm_core: issue 6
+      // shoulders: issue 6 target 5.0; measured 9.08; hands: issue 6 target 10.0; measured 21.64; mm_core: issue 6
       // target 60.0; measured 220.4; mm_feet: issue 6 target 90.0; measured 241.8; swap: issue 6 target 0.03; measured
-      // 0.197; detect: issue 6 target 0.95; measured 0.796; outliers: issue 6 target 0.01; measured 0.863.
-      {"near-wall", {6.6, 7.2, 16.2, 6.4, 16.1, 19.5, 11.3, 10.4, 24.8, 249.0, 274.0, 0.25, 0.75, 0.93, 0.05}},
+      // 0.197; detect: issue 6 target 0.95; measured 0.796; outliers: issue 6 target 0.01; measured 0.857.
+      {"near-wall", {6.6, 7.2, 16.2, 6.4, 16.1, 19.5, 11.3, 10.4, 24.7, 249.0, 274.0, 0.25, 0.75, 0.92, 0.05}},
   };
   return bounds;
 }

@@ -286,6 +286,17 @@ double hip_inward_ratio(const PoseOptions& options, core::Direction direction) {
   return lateral ? options.hip_inward_ratio_lateral : options.hip_inward_ratio;
 }
 
+// The view the hips are found in: the direction class; while it still says stationary, a walker assumed to walk
+// into the view (HeadingTracker::assume_entering, no heading measured yet) is seen from the side, as the trunk's
+// depth model sees them (walk-right-left's first frames had the hips 16 px apart, a front view's, against 5).
+core::Direction hip_view(core::Direction direction, const std::optional<cv::Point2d>& side_heading,
+                         const std::optional<cv::Point2d>& known_heading) {
+  if (direction != core::Direction::kStationary || !side_heading || known_heading || along_depth(*side_heading)) {
+    return direction;
+  }
+  return side_heading->x > 0 ? core::Direction::kLeftToRight : core::Direction::kRightToLeft;
+}
+
 std::optional<Pair> find_hips(const Body& body, const PoseOptions& options, core::Direction movement) {
   if (!near_inside(body.mask, body.waist)) return std::nullopt;
   // Orthogonal to the principal axis (report 3.4): the lower body's, where the hips are and the arms are not,
@@ -515,7 +526,7 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
 
   // Level 5: the hips.
   if (max_level >= 5 && level == 4) {
-    if (const std::optional<Pair> hips = find_hips(body, options_, direction)) {
+    if (const std::optional<Pair> hips = find_hips(body, options_, hip_view(direction, side_heading, known_heading))) {
       const Pair sides = left_right(*hips, depth, vote_direction(known_heading), body.height_px, body, 0.0,
                                     keepers == nullptr ? nullptr : &keepers->hips, known_heading);
       set(Keypoint::kHipLeft, sides[0]);

@@ -50,6 +50,22 @@ class PoseFixture : public ::testing::Test {
     return PoseEstimator(hand_made()).estimate(person_, *depth_, Direction::kStationary);
   }
 
+  // mask moved left until its box starts at the matchable area's left edge: a person first seen there walks in.
+  cv::Mat at_matchable_left_edge(const cv::Mat& mask) const {
+    const cv::Rect matchable = stereo::matchable_area(geometry_.image_size, stereo::StereoOptions{}, kPersonPx);
+    const int shift_px = cv::boundingRect(mask).x - matchable.x;
+    cv::Mat moved = cv::Mat::zeros(mask.size(), CV_8UC1);
+    mask.colRange(shift_px, mask.cols).copyTo(moved.colRange(0, mask.cols - shift_px));
+    return moved;
+  }
+
+  // The skeleton of a track's first frame (no heading measured yet) of the person in mask.
+  core::Skeleton first_frame(const cv::Mat& mask, const PoseOptions& options) {
+    prepare(mask);
+    SideKeepers keepers;
+    return PoseEstimator(options).estimate(person_, *depth_, Direction::kStationary, &keepers);
+  }
+
   PoseOptions forced(int level) const {
     PoseOptions options;
     options.model_level = level;
@@ -511,20 +527,30 @@ TEST_F(PoseFixture, AWalkerFirstSeenAtTheViewsEdgeIsSeenFromTheSideInDepth) {
   PoseOptions options = hand_made();
   options.head_depth_weight = 0.0;  // the torso's band alone: the same offset for the waist in both views
   const cv::Mat inside = test::draw_stick_figure();
-  const cv::Rect matchable = stereo::matchable_area(geometry_.image_size, stereo::StereoOptions{}, kPersonPx);
-  const int shift_px = cv::boundingRect(inside).x - matchable.x;
-  cv::Mat at_edge = cv::Mat::zeros(inside.size(), CV_8UC1);
-  inside.colRange(shift_px, inside.cols).copyTo(at_edge.colRange(0, inside.cols - shift_px));
   const auto first_frame_waist_z = [&](const cv::Mat& mask) {
-    prepare(mask);
-    SideKeepers keepers;
-    const core::Skeleton s = PoseEstimator(options).estimate(person_, *depth_, Direction::kStationary, &keepers);
+    const core::Skeleton s = first_frame(mask, options);
     EXPECT_TRUE(s[Keypoint::kWaist].found);
     return s[Keypoint::kWaist].position_m.z;
   };
   const double surface_m = geometry_.depth_at_disparity(kPersonPx);
-  EXPECT_NEAR(first_frame_waist_z(at_edge), surface_m + options.trunk_half_width_m, 1e-6);
+  EXPECT_NEAR(first_frame_waist_z(at_matchable_left_edge(inside)), surface_m + options.trunk_half_width_m, 1e-6);
   EXPECT_NEAR(first_frame_waist_z(inside), surface_m + options.trunk_half_depth_m, 1e-6);
+}
+
+TEST_F(PoseFixture, AWalkerFirstSeenAtTheViewsEdgeHasTheHipsOfASideView) {
+  // Seen from the side both hips lie near the middle of the body's width, from the front a quarter in from each
+  // edge: a person first seen at the edge, assumed to walk in, gets the side view's hips before the walk is measured.
+  const PoseOptions options = hand_made();
+  const auto first_frame_hip_spread = [&](const cv::Mat& mask) {
+    const core::Skeleton s = first_frame(mask, options);
+    EXPECT_TRUE(s[Keypoint::kHipLeft].found && s[Keypoint::kHipRight].found);
+    return std::abs(s[Keypoint::kHipLeft].pixel.x - s[Keypoint::kHipRight].pixel.x);
+  };
+  const cv::Mat inside = test::draw_stick_figure();
+  const double facing_px = first_frame_hip_spread(inside);
+  EXPECT_GT(facing_px, 5.0);
+  EXPECT_NEAR(first_frame_hip_spread(at_matchable_left_edge(inside)),
+              facing_px * (1.0 - options.hip_inward_ratio_lateral) / (1.0 - options.hip_inward_ratio), 1.0);
 }
 
 TEST_F(PoseFixture, ThreeDimensionsComeFromTheDisparityWithConfidence) {
