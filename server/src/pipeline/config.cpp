@@ -82,6 +82,7 @@ void visit_fields(pose::PoseOptions& o, Visitor&& field) {
   field("hip_half_width_ratio", o.hip_half_width_ratio);
   field("shoulder_half_width_ratio", o.shoulder_half_width_ratio);
   field("foot_band_ratio", o.foot_band_ratio);
+  field("leg_band_half_width_ratio", o.leg_band_half_width_ratio);
   field("max_trunk_tilt_deg", o.max_trunk_tilt_deg);
   field("foot_forward_ratio", o.foot_forward_ratio);
   field("min_joint_confidence", o.min_joint_confidence);

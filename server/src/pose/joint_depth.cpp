@@ -111,6 +111,12 @@ double JointDepth::forward_offset_m(Keypoint k) const {
   return facing_z * options_.head_forward_ratio * trunk_height_m();
 }
 
+std::optional<double> JointDepth::leg_band_disparity(const cv::Point2d& from, const cv::Point2d& to) const {
+  if (options_.leg_band_half_width_ratio <= 0) return depth_.band_disparity(from, to, options_.torso_inner_fraction);
+  const double half_width_px = options_.leg_band_half_width_ratio * trunk_.height_px;
+  return depth_.strip_disparity(from, to, std::max(1, static_cast<int>(std::lround(half_width_px))));
+}
+
 std::optional<double> JointDepth::leg_depth_m(Keypoint k, const cv::Point2d& pixel) const {
   const double length_px = options_.foot_band_ratio * trunk_.height_px;
   if (length_px <= 0) return std::nullopt;
@@ -120,7 +126,7 @@ std::optional<double> JointDepth::leg_depth_m(Keypoint k, const cv::Point2d& pix
     const cv::Point2d toward = trunk_.com - pixel;
     const double norm = cv::norm(toward);
     if (norm <= 0) return std::nullopt;
-    disparity_px = depth_.band_disparity(pixel, pixel + toward * (length_px / norm), options_.torso_inner_fraction);
+    disparity_px = leg_band_disparity(pixel, pixel + toward * (length_px / norm));
     if (!disparity_px || !(*disparity_px > 0)) return std::nullopt;
     const double shin_m = depth_.geometry().depth_at_disparity(*disparity_px);
     const double facing_z = trunk_.heading_xz ? trunk_.heading_xz->y : -1.0;
@@ -128,7 +134,7 @@ std::optional<double> JointDepth::leg_depth_m(Keypoint k, const cv::Point2d& pix
     return shin_m + options_.joint_depth_offset_m + facing_z * options_.foot_forward_ratio * height_m;
   } else {
     const cv::Point2d half(0.0, 0.5 * length_px);
-    disparity_px = depth_.band_disparity(pixel - half, pixel + half, options_.torso_inner_fraction);
+    disparity_px = leg_band_disparity(pixel - half, pixel + half);
   }
   if (!disparity_px || !(*disparity_px > 0)) return std::nullopt;
   return depth_.geometry().depth_at_disparity(*disparity_px) + options_.joint_depth_offset_m;

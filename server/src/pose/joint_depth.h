@@ -9,9 +9,9 @@
 // centre's offset ahead of the neck along the way the person faces); seen from the side, the head's band (above the
 // swinging arms, which pass in front of the torso once a stride) is blended in (PoseOptions::head_depth_weight); hips
 // and shoulders then move by their half width along the person's left axis (the near side toward the camera). Feet and
-// knees take the band of their own leg above (around) them, pushed back by joint_depth_offset_m, a foot also by its
-// length ahead of the shin along the heading. Hands keep their own disparity (they swing). Thread-safety: immutable
-// after construction.
+// knees take the band of their own leg above (around) them, a strip along the leg's line, pushed back by
+// joint_depth_offset_m, a foot also by its length ahead of the shin along the heading. Hands keep their own disparity
+// (they swing). Thread-safety: immutable after construction.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -63,6 +63,8 @@ class JointDepth {
   double forward_offset_m(core::Keypoint k) const;  // z offset of the head ahead of the neck
   double trunk_height_m() const;                    // the body's height at the centre line's depth (set)
   std::optional<double> leg_depth_m(core::Keypoint k, const cv::Point2d& pixel) const;
+  // The disparity of the leg's band from `from` to `to` (PoseOptions::leg_band_half_width_ratio).
+  std::optional<double> leg_band_disparity(const cv::Point2d& from, const cv::Point2d& to) const;
 
   const PoseOptions& options_;
   const stereo::DepthLookup& depth_;

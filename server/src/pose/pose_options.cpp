@@ -33,6 +33,7 @@ std::vector<std::string> PoseOptions::validate() const {
   v.in_range("hip_half_width_ratio", hip_half_width_ratio, 0.0, 0.2);
   v.in_range("shoulder_half_width_ratio", shoulder_half_width_ratio, 0.0, 0.3);
   v.in_range("foot_band_ratio", foot_band_ratio, 0.0, 0.5);
+  v.in_range("leg_band_half_width_ratio", leg_band_half_width_ratio, 0.0, 0.2);
   v.in_range("max_trunk_tilt_deg", max_trunk_tilt_deg, 0.0, 60.0);
   v.in_range("foot_forward_ratio", foot_forward_ratio, 0.0, 0.2);
   v.in_range("min_joint_confidence", min_joint_confidence, 0.0, 1.0);

@@ -49,22 +49,39 @@ bool DepthLookup::in_run(int x, int y) const {
 
 std::optional<double> DepthLookup::band_disparity(const cv::Point2d& from, const cv::Point2d& to,
                                                   double inner_fraction) const {
+  return rows_disparity(from, to, std::clamp(inner_fraction, 0.0, 1.0), -1);
+}
+
+std::optional<double> DepthLookup::strip_disparity(const cv::Point2d& from, const cv::Point2d& to,
+                                                   int half_width_px) const {
+  return rows_disparity(from, to, 1.0, std::max(0, half_width_px));
+}
+
+std::optional<double> DepthLookup::rows_disparity(const cv::Point2d& from, const cv::Point2d& to, double inner_fraction,
+                                                  int half_width_px) const {
   const int y0 = std::max(0, static_cast<int>(std::lround(std::min(from.y, to.y))));
   const int y1 = std::min(disparity16_.rows - 1, static_cast<int>(std::lround(std::max(from.y, to.y))));
   const double dy = to.y - from.y;
-  const double margin_fraction = 0.5 * (1.0 - std::clamp(inner_fraction, 0.0, 1.0));
+  const double margin_fraction = 0.5 * (1.0 - inner_fraction);
   std::vector<short>& values = band_values();  // reused: called per joint per frame
   values.clear();
   for (int y = y0; y <= y1; ++y) {
     const double t = std::abs(dy) > 0 ? (y - from.y) / dy : 0.0;
     const int x = static_cast<int>(std::lround(from.x + t * (to.x - from.x)));
-    if (x < 0 || x >= disparity16_.cols || !in_run(x, y)) continue;
+    if (x < 0 || x >= disparity16_.cols || (half_width_px < 0 && !in_run(x, y))) continue;
     int first = x, last = x;
-    while (first > 0 && in_run(first - 1, y)) --first;
-    while (last < disparity16_.cols - 1 && in_run(last + 1, y)) ++last;
-    const int margin = static_cast<int>(std::floor(margin_fraction * (last - first + 1)));
+    if (half_width_px >= 0) {
+      first = std::max(0, x - half_width_px);
+      last = std::min(disparity16_.cols - 1, x + half_width_px);
+    } else {
+      while (first > 0 && in_run(first - 1, y)) --first;
+      while (last < disparity16_.cols - 1 && in_run(last + 1, y)) ++last;
+      const int margin = static_cast<int>(std::floor(margin_fraction * (last - first + 1)));
+      first += margin;
+      last -= margin;
+    }
     const short* row = disparity16_.ptr<short>(y);
-    for (int c = first + margin; c <= last - margin; ++c) {
+    for (int c = first; c <= last; ++c) {
       if (valid_at(c, y)) values.push_back(row[c]);
     }
   }

@@ -25,9 +25,9 @@ struct DepthSample {
 class DepthLookup {
  public:
   // disparity16: CV_16S fixed point from Matcher; mask: optional CV_8U, non-zero where samples may come from.
-  // scratch: optional buffer for band_disparity(), owned by a caller that constructs a lookup every frame, so that
-  // its capacity outlives the lookup (issue 7: no per-frame allocation); it must outlive the lookup and not be
-  // shared with a lookup used at the same time. Without it the lookup uses a buffer of its own.
+  // scratch: optional buffer for band_disparity() and strip_disparity(), owned by a caller that constructs a lookup
+  // every frame, so that its capacity outlives the lookup (issue 7: no per-frame allocation); it must outlive the
+  // lookup and not be shared with a lookup used at the same time. Without it the lookup uses a buffer of its own.
   DepthLookup(const cv::Mat& disparity16, const RectifiedGeometry& geometry, const StereoOptions& options,
               const cv::Mat& mask = cv::Mat(), std::vector<short>* scratch = nullptr);
 
@@ -42,6 +42,10 @@ class DepthLookup {
   // inner_fraction, since the SAD window fattens the silhouette's edges. Many interior pixels of one body part:
   // far steadier than one pixel. nullopt when the band holds no valid disparity.
   std::optional<double> band_disparity(const cv::Point2d& from, const cv::Point2d& to, double inner_fraction) const;
+  // The same over a strip of the segment's rows: in each, the valid disparities within half_width_px of the
+  // segment's point (mask-aware). For one limb where a row's run spans two: seen from the front the legs merge in the
+  // mask, and the middle of their run lies between them, where the SAD window mixes both legs' depths.
+  std::optional<double> strip_disparity(const cv::Point2d& from, const cv::Point2d& to, int half_width_px) const;
 
   const RectifiedGeometry& geometry() const { return geometry_; }
   const StereoOptions& options() const { return options_; }
@@ -52,6 +56,10 @@ class DepthLookup {
  private:
   bool valid_at(int x, int y) const;
   bool in_run(int x, int y) const;  // inside the mask, or (no mask) a valid disparity
+  // The interquartile mean over the rows from `from` to `to` of the columns each reads: the middle inner_fraction of
+  // its run (half_width_px < 0), else within half_width_px of the segment's point.
+  std::optional<double> rows_disparity(const cv::Point2d& from, const cv::Point2d& to, double inner_fraction,
+                                       int half_width_px) const;
   // Resolved at each use rather than stored as one pointer, so that a copied lookup does not point into another.
   std::vector<short>& band_values() const { return scratch_ != nullptr ? *scratch_ : own_scratch_; }
 

@@ -161,6 +161,35 @@ TEST_F(JointDepthTest, FeetTakeTheirShinNotTheFloor) {
   EXPECT_GT(far_foot->z, near_foot->z + 0.2);
 }
 
+TEST_F(JointDepthTest, MergedLegsGiveEachFootTheDepthOfItsOwnLeg) {
+  // Seen from the front the legs (8 px wide, 4 px apart) merge in the mask: each row's run spans both, its middle
+  // is the gap, where the SAD window mixed them. The strip along each leg's line keeps to its leg.
+  mask_(cv::Rect(148, 120, 20, 60)).setTo(255);                  // rows 120..179
+  disparity16_(cv::Rect(148, 120, 8, 60)).setTo(to_fixed(9.0));  // the image-left leg nearer
+  disparity16_(cv::Rect(156, 120, 4, 60)).setTo(to_fixed(8.5));
+  disparity16_(cv::Rect(160, 120, 8, 60)).setTo(to_fixed(8.0));
+  trunk_.com = cv::Point2d(158, 100);
+  trunk_.heading_xz = cv::Point2d(0.0, -1.0);  // walking toward the camera
+  const stereo::DepthLookup lookup(disparity16_, geometry_, stereo_options_, mask_);
+  const auto foot_z = [&](const PoseOptions& options, Keypoint foot, const cv::Point2d& pixel) {
+    const std::optional<cv::Point3d> point = JointDepth(options, lookup, trunk_).point_of(foot, pixel);
+    EXPECT_TRUE(point);
+    return point ? point->z : 0.0;
+  };
+  // A foot's point lies ahead of its shin by foot_forward_ratio of the height, toward the camera.
+  const auto expected_z = [&](double shin_px) {
+    const double shin_m = geometry_.depth_at_disparity(shin_px);
+    return shin_m + options_.joint_depth_offset_m -
+           options_.foot_forward_ratio * trunk_.height_px * shin_m / geometry_.focal_px;
+  };
+  EXPECT_NEAR(foot_z(options_, Keypoint::kFootLeft, {152, 179}), expected_z(9.0), 1e-9);
+  EXPECT_NEAR(foot_z(options_, Keypoint::kFootRight, {164, 179}), expected_z(8.0), 1e-9);
+  PoseOptions run_middle = options_;
+  run_middle.leg_band_half_width_ratio = 0.0;
+  EXPECT_NEAR(foot_z(run_middle, Keypoint::kFootLeft, {152, 179}), expected_z(8.5), 1e-9);
+  EXPECT_NEAR(foot_z(run_middle, Keypoint::kFootRight, {164, 179}), expected_z(8.5), 1e-9);
+}
+
 TEST(JointDepthOptionsTest, OutOfRangeTunablesAreNamed) {
   PoseOptions options;
   options.trunk_half_width_m = -0.1;

@@ -84,6 +84,23 @@ TEST_F(DepthLookupTest, BandDisparityKeepsSubPixelValuesAndFollowsTheSegment) {
   EXPECT_FALSE(lookup.band_disparity({200, 50}, {200, 89}, 0.5).has_value());  // off the mask
 }
 
+TEST_F(DepthLookupTest, AStripAlongOneOfTwoMergedLegsTakesThatLegsDisparity) {
+  // Seen from the front: two legs 8 px wide, the near one (image-left) at 7 px, the far one at 6 px, merged in the
+  // mask by a 4 px gap that the SAD window filled with a mix of both.
+  cv::Mat mask = cv::Mat::zeros(240, 320, CV_8UC1);
+  mask(cv::Rect(100, 150, 20, 30)).setTo(255);
+  disparity16_(cv::Rect(100, 150, 8, 30)).setTo(7 * kDisparityScale);
+  disparity16_(cv::Rect(108, 150, 4, 30)).setTo(6 * kDisparityScale + 8);
+  disparity16_(cv::Rect(112, 150, 8, 30)).setTo(6 * kDisparityScale);
+  const DepthLookup lookup(disparity16_, geometry_, options_, mask);
+  // The middle of each row's run is the gap, whichever leg the band follows.
+  EXPECT_DOUBLE_EQ(*lookup.band_disparity({116, 150}, {116, 179}, 0.5), 6.5);
+  EXPECT_DOUBLE_EQ(*lookup.band_disparity({104, 150}, {104, 179}, 0.5), 6.5);
+  EXPECT_DOUBLE_EQ(*lookup.strip_disparity({116, 150}, {116, 179}, 3), 6.0);
+  EXPECT_DOUBLE_EQ(*lookup.strip_disparity({104, 150}, {104, 179}, 3), 7.0);
+  EXPECT_FALSE(lookup.strip_disparity({200, 150}, {200, 179}, 3).has_value());  // off the mask
+}
+
 TEST_F(DepthLookupTest, ALentScratchBufferGivesTheSameBandAndOutlivesTheLookup) {
   // Issue 7: the pipeline constructs a lookup per person per frame; the buffer it lends keeps its capacity.
   cv::Mat mask = cv::Mat::zeros(240, 320, CV_8UC1);
