@@ -71,6 +71,7 @@ void visit_fields(pose::PoseOptions& o, Visitor&& field) {
   field("waist_offset_ratio", o.waist_offset_ratio);
   field("waist_height_ratio", o.waist_height_ratio);
   field("waist_lean_ratio", o.waist_lean_ratio);
+  field("occlusion_shift_ratio", o.occlusion_shift_ratio);
   field("joint_depth_offset_m", o.joint_depth_offset_m);
   field("trunk_depth_from_torso", o.trunk_depth_from_torso);
   field("torso_inner_fraction", o.torso_inner_fraction);

@@ -286,6 +286,17 @@ double hip_inward_ratio(const PoseOptions& options, core::Direction direction) {
   return lateral ? options.hip_inward_ratio_lateral : options.hip_inward_ratio;
 }
 
+// The width of the background strip left of the person that only the left camera sees, pixels: the person's disparity
+// minus the background's, read a block and a half left of the silhouette's box over the torso's rows; 0 where no
+// background disparity is there (the matchable area's edge, a plain wall) or it is not behind the person.
+double left_occlusion_px(const segment::Silhouette& person, const cv::Rect& bbox, const stereo::DepthLookup& depth) {
+  const int block_px = depth.options().block_size;
+  const cv::Rect strip(bbox.x - block_px - 5, bbox.y + bbox.height / 4, block_px + 3, bbox.height / 4 + 1);
+  const std::optional<double> background = depth.median_outside_mask(strip, strip.area() / 32);
+  if (!background || !(*background < person.disparity_px)) return 0.0;
+  return person.disparity_px - *background;
+}
+
 // The view the hips are found in: the direction class; while it still says stationary, a walker assumed to walk
 // into the view (HeadingTracker::assume_entering, no heading measured yet) is seen from the side, as the trunk's
 // depth model sees them (walk-right-left's first frames had the hips 16 px apart, a front view's, against 5).
@@ -559,6 +570,13 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
     }
   }
 
+  // The silhouette's left edge is fattened more than its right (PoseOptions::occlusion_shift_ratio): the joints found
+  // from its centroid and its width at the waist's row move back. In every view: seen from the front the hips' and
+  // the waist's midpoint lay 0.6-0.9 px left of the truth on seeds 201-203, walking across 0.7 px.
+  if (level >= 2 && options_.occlusion_shift_ratio > 0) {
+    const double shift_px = options_.occlusion_shift_ratio * left_occlusion_px(person, bbox, depth);
+    for (const Keypoint k : {Keypoint::kWaist, Keypoint::kHipLeft, Keypoint::kHipRight}) point(k).x += shift_px;
+  }
   // The trunk's forward lean puts the centre of mass ahead of the pelvis in side views: the waist and the hips
   // move back. Only the reported joints: the head, feet and limbs were found from the silhouette's own centroid.
   if (lateral && level >= 2) {

@@ -70,7 +70,12 @@ struct PoseOptions {
   double waist_height_ratio = 0.473;
   // Walking parallel to the camera the trunk leans forward, which puts the silhouette's centre of mass ahead of
   // the pelvis: the waist is moved back against the walking direction by this fraction of the body height.
-  double waist_lean_ratio = 0.02;
+  double waist_lean_ratio = 0.029;
+  // The disparity map is the left image's: the background just left of the person is seen by the left camera only,
+  // a strip (person's minus background's disparity) wide, and the SAD window gives much of it the person's
+  // disparity. The silhouette's left edge is fattened more than its right, and the waist and hips (from its centroid
+  // and its edges at the waist's row) move right by this share of the strip's width (0: not moved).
+  double occlusion_shift_ratio = 0.15;
   // Hips moved inward from the silhouette edge, fraction of the half width. Seen from the front the edge at the
   // hips is the hanging arm's, fattened by the SAD window: at 0.5 the hips were 3.5-4.5 px too far out on
   // walk-toward and walk-away (0.7 measured best of 0.35-0.9 on the synthetic scenarios at 320x240).

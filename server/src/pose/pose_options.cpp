@@ -23,6 +23,7 @@ std::vector<std::string> PoseOptions::validate() const {
   v.in_range("waist_offset_ratio", waist_offset_ratio, 0.0, 0.2);
   v.in_range("waist_height_ratio", waist_height_ratio, 0.0, 0.7);
   v.in_range("waist_lean_ratio", waist_lean_ratio, 0.0, 0.1);
+  v.in_range("occlusion_shift_ratio", occlusion_shift_ratio, 0.0, 1.0);
   v.in_range("joint_depth_offset_m", joint_depth_offset_m, 0.0, 0.3);
   v.in_range("torso_inner_fraction", torso_inner_fraction, 0.05, 1.0);
   v.in_range("trunk_half_depth_m", trunk_half_depth_m, 0.0, 0.5);

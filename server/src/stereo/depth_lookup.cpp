@@ -94,6 +94,23 @@ std::optional<double> DepthLookup::rows_disparity(const cv::Point2d& from, const
   return static_cast<double>(sum) / static_cast<double>(hi - lo) / kDisparityScale;
 }
 
+std::optional<double> DepthLookup::median_outside_mask(const cv::Rect& region, int min_count) const {
+  const cv::Rect inside = region & cv::Rect(0, 0, disparity16_.cols, disparity16_.rows);
+  std::vector<short>& values = band_values();
+  values.clear();
+  for (int y = inside.y; y < inside.y + inside.height; ++y) {
+    const short* row = disparity16_.ptr<short>(y);
+    const unsigned char* mask_row = mask_.empty() ? nullptr : mask_.ptr<unsigned char>(y);
+    for (int x = inside.x; x < inside.x + inside.width; ++x) {
+      if (row[x] >= min_valid_ && (mask_row == nullptr || mask_row[x] == 0)) values.push_back(row[x]);
+    }
+  }
+  if (values.empty() || static_cast<int>(values.size()) < min_count) return std::nullopt;
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return static_cast<double>(*middle) / kDisparityScale;
+}
+
 std::optional<DepthSample> DepthLookup::disparity_at(const cv::Point2d& pixel) {
   ++stats_.lookups;
   const int x = static_cast<int>(std::lround(pixel.x));

@@ -47,6 +47,10 @@ class DepthLookup {
   // mask, and the middle of their run lies between them, where the SAD window mixes both legs' depths.
   std::optional<double> strip_disparity(const cv::Point2d& from, const cv::Point2d& to, int half_width_px) const;
 
+  // Median of the valid disparities in region that lie outside the mask (the surface behind or beside the person);
+  // nullopt with fewer than min_count of them.
+  std::optional<double> median_outside_mask(const cv::Rect& region, int min_count) const;
+
   const RectifiedGeometry& geometry() const { return geometry_; }
   const StereoOptions& options() const { return options_; }
   const core::DepthLookupStats& stats() const { return stats_; }

@@ -1,6 +1,8 @@
 #include "pose/pose_estimator.h"
 
 #include <gtest/gtest.h>
+
+#include <array>
 #include <opencv2/imgproc.hpp>
 
 #include "core/check.h"
@@ -551,6 +553,28 @@ TEST_F(PoseFixture, AWalkerFirstSeenAtTheViewsEdgeHasTheHipsOfASideView) {
   EXPECT_GT(facing_px, 5.0);
   EXPECT_NEAR(first_frame_hip_spread(at_matchable_left_edge(inside)),
               facing_px * (1.0 - options.hip_inward_ratio_lateral) / (1.0 - options.hip_inward_ratio), 1.0);
+}
+
+TEST_F(PoseFixture, TheWaistAndHipsMoveRightByPartOfTheLeftOcclusionStrip) {
+  // The background at 3 px behind a person at kPersonPx: left of the person the left camera alone sees a strip
+  // kPersonPx - 3 px wide, and the silhouette's left edge is fattened by part of it.
+  const cv::Mat mask = test::draw_stick_figure();
+  const auto trunk_x = [&](double background_px, double ratio) {
+    disparity_ = test::constant_disparity(geometry_.image_size, background_px);
+    disparity_.setTo(test::to_fixed(kPersonPx), mask);
+    PoseOptions options;
+    options.occlusion_shift_ratio = ratio;
+    const core::Skeleton s = estimate(mask, options);
+    EXPECT_EQ(s.model_level, 5);
+    return std::array<double, 3>{s[Keypoint::kWaist].pixel.x, s[Keypoint::kHipLeft].pixel.x,
+                                 s[Keypoint::kHipRight].pixel.x};
+  };
+  const std::array<double, 3> unmoved = trunk_x(3.0, 0.0);
+  const std::array<double, 3> moved = trunk_x(3.0, 0.15);
+  for (std::size_t i = 0; i < moved.size(); ++i) EXPECT_NEAR(moved[i] - unmoved[i], 0.15 * (kPersonPx - 3.0), 1e-9);
+  // No background disparity beside the person (a plain wall, the view's edge): nothing to undo.
+  const std::array<double, 3> plain = trunk_x(0.0, 0.15);
+  for (std::size_t i = 0; i < plain.size(); ++i) EXPECT_NEAR(plain[i], unmoved[i], 1e-9);
 }
 
 TEST_F(PoseFixture, ThreeDimensionsComeFromTheDisparityWithConfidence) {

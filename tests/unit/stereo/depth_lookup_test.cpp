@@ -101,6 +101,19 @@ TEST_F(DepthLookupTest, AStripAlongOneOfTwoMergedLegsTakesThatLegsDisparity) {
   EXPECT_FALSE(lookup.strip_disparity({200, 150}, {200, 179}, 3).has_value());  // off the mask
 }
 
+TEST_F(DepthLookupTest, TheMedianOutsideTheMaskIsTheSurfaceBesideThePerson) {
+  cv::Mat mask = cv::Mat::zeros(240, 320, CV_8UC1);
+  mask(cv::Rect(100, 50, 20, 40)).setTo(255);
+  disparity16_(cv::Rect(100, 50, 20, 40)).setTo(8 * kDisparityScale);  // the person
+  disparity16_(cv::Rect(80, 50, 20, 40)).setTo(3 * kDisparityScale);   // the wall left of them
+  disparity16_(cv::Rect(80, 50, 5, 40)).setTo(4 * kDisparityScale);    // a quarter of it nearer
+  const DepthLookup lookup(disparity16_, geometry_, options_, mask);
+  EXPECT_DOUBLE_EQ(*lookup.median_outside_mask(cv::Rect(80, 50, 30, 40), 10), 3.0);     // the person's 8 px left out
+  EXPECT_FALSE(lookup.median_outside_mask(cv::Rect(200, 50, 10, 40), 1).has_value());   // no valid disparity there
+  EXPECT_FALSE(lookup.median_outside_mask(cv::Rect(80, 50, 20, 40), 801).has_value());  // too few
+  EXPECT_TRUE(lookup.median_outside_mask(cv::Rect(-10, 50, 100, 40), 1).has_value());   // clipped to the image
+}
+
 TEST_F(DepthLookupTest, ALentScratchBufferGivesTheSameBandAndOutlivesTheLookup) {
   // Issue 7: the pipeline constructs a lookup per person per frame; the buffer it lends keeps its capacity.
   cv::Mat mask = cv::Mat::zeros(240, 320, CV_8UC1);
