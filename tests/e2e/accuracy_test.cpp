@@ -45,46 +45,46 @@ constexpr Bounds kIssue6 = {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 
 // value measured (see each row's comment: issue 6 target; measured on 2026-12-22, seeds 101 and 102).
 const std::map<std::string, Bounds>& scenario_bounds() {
   static const std::map<std::string, Bounds> bounds = {
-      // walk-left-right (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 105.7; outliers: issue 6 target 0.01;
-      // measured 0.036.
-      {"walk-left-right", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 120.0, 0.03, 0.95, 0.1, 0.05}},
-      // walk-right-left (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 112.5; outliers: issue 6 target 0.01;
-      // measured 0.065.
-      {"walk-right-left", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 128.0, 0.03, 0.95, 0.13, 0.05}},
-      // walk-toward (on 2026-12-22) feet: issue 6 target 7.0; measured 7.17; mm_core: issue 6 target 60.0; measured
-      // 72.0; mm_feet: issue 6 target 90.0; measured 290.3; swap: issue 6 target 0.03; measured 0.034; outliers: issue
-      // 6 target 0.01; measured 0.034; speed: issue 6 target 0.05; measured 0.051.
-      {"walk-toward", {2.9, 2.7, 2.8, 3.7, 8.2, 8.0, 6.0, 5.0, 10.0, 82.0, 329.0, 0.09, 0.95, 0.1, 0.07}},
+      // walk-left-right (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 104.6; outliers: issue 6 target 0.01;
+      // measured 0.030.
+      {"walk-left-right", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 119.0, 0.03, 0.95, 0.09, 0.05}},
+      // walk-right-left (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 113.3; outliers: issue 6 target 0.01;
+      // measured 0.071.
+      {"walk-right-left", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 129.0, 0.03, 0.95, 0.14, 0.05}},
+      // walk-toward (on 2026-12-22) feet: issue 6 target 7.0; measured 7.10; mm_core: issue 6 target 60.0; measured
+      // 72.0; mm_feet: issue 6 target 90.0; measured 288.6; swap: issue 6 target 0.03; measured 0.034; outliers: issue
+      // 6 target 0.01; measured 0.041; speed: issue 6 target 0.05; measured 0.051.
+      {"walk-toward", {2.9, 2.7, 2.8, 3.7, 8.1, 8.0, 6.0, 5.0, 10.0, 82.0, 327.0, 0.09, 0.95, 0.11, 0.07}},
       // walk-away (on 2026-12-22) head: issue 6 target 2.9; measured 3.90; neck: issue 6 target 2.7; measured 2.86;
-      // mm_core: issue 6 target 60.0; measured 88.7; mm_feet: issue 6 target 90.0; measured 238.5; swap: issue 6 target
+      // mm_core: issue 6 target 60.0; measured 88.7; mm_feet: issue 6 target 90.0; measured 238.8; swap: issue 6 target
       // 0.03; measured 0.083; outliers: issue 6 target 0.01; measured 0.130.
       {"walk-away", {4.5, 3.3, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 101.0, 270.0, 0.14, 0.95, 0.2, 0.05}},
       // walk-diagonal (on 2026-12-22) mm_core: issue 6 target 60.0; measured 77.2; mm_feet: issue 6 target 90.0;
-      // measured 178.1; swap: issue 6 target 0.03; measured 0.133; outliers: issue 6 target 0.01; measured 0.083.
-      {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 88.0, 202.0, 0.19, 0.95, 0.15, 0.05}},
+      // measured 177.0; swap: issue 6 target 0.03; measured 0.128; outliers: issue 6 target 0.01; measured 0.075.
+      {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 88.0, 201.0, 0.18, 0.95, 0.14, 0.05}},
       // turn (on 2026-12-22) mm_core: issue 6 target 60.0; measured 60.4; mm_feet: issue 6 target 90.0; measured 134.0;
-      // swap: issue 6 target 0.03; measured 0.078; outliers: issue 6 target 0.01; measured 0.061.
+      // swap: issue 6 target 0.03; measured 0.078; outliers: issue 6 target 0.01; measured 0.064.
       {"turn", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 69.0, 152.0, 0.13, 0.95, 0.13, 0.05}},
       // stand-wave (on 2026-12-22) waist: issue 6 target 2.8; measured 2.99; detect: issue 6 target 0.95; measured
-      // 0.947; outliers: issue 6 target 0.01; measured 0.078.
+      // 0.944; outliers: issue 6 target 0.01; measured 0.072.
       {"stand-wave", {2.9, 2.7, 3.5, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 90.0, 0.03, 0.9, 0.14, 0.05}},
-      // clutter (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 106.7; outliers: issue 6 target 0.01; measured
+      // clutter (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 105.6; outliers: issue 6 target 0.01; measured
       // 0.036.
-      {"clutter", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 121.0, 0.03, 0.95, 0.1, 0.05}},
+      {"clutter", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 120.0, 0.03, 0.95, 0.1, 0.05}},
       // tour (on 2026-12-22) head: issue 6 target 2.9; measured 2.98; mm_core: issue 6 target 60.0; measured 75.1;
-      // mm_feet: issue 6 target 90.0; measured 172.4; swap: issue 6 target 0.03; measured 0.111; detect: issue 6 target
-      // 0.95; measured 0.928; outliers: issue 6 target 0.01; measured 0.085.
+      // mm_feet: issue 6 target 90.0; measured 172.3; swap: issue 6 target 0.03; measured 0.111; detect: issue 6 target
+      // 0.95; measured 0.928; outliers: issue 6 target 0.01; measured 0.086.
       {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 85.0, 195.0, 0.17, 0.88, 0.15, 0.05}},
-      // shadow (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 106.1; outliers: issue 6 target 0.01; measured
-      // 0.054.
-      {"shadow", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 120.0, 0.03, 0.95, 0.12, 0.05}},
+      // shadow (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 103.2; outliers: issue 6 target 0.01; measured
+      // 0.042.
+      {"shadow", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 117.0, 0.03, 0.95, 0.11, 0.05}},
       // near-wall (on 2026-12-22) head: issue 6 target 2.9; measured 5.75; neck: issue 6 target 2.7; measured 6.18;
       // waist: issue 6 target 2.8; measured 13.90; hips: issue 6 target 3.7; measured 5.52; feet: issue 6 target 7.0;
-      // measured 14.06; feet_lr: issue 6 target 8.0; measured 17.06; knees: issue 6 target 6.0; measured 9.86;
-      // shoulders: issue 6 target 5.0; measured 9.09; hands: issue 6 target 10.0; measured 21.64; mm_core: issue 6
-      // target 60.0; measured 217.2; mm_feet: issue 6 target 90.0; measured 241.5; swap: issue 6 target 0.03; measured
-      // 0.212; detect: issue 6 target 0.95; measured 0.796; outliers: issue 6 target 0.01; measured 0.857.
-      {"near-wall", {6.6, 7.1, 15.9, 6.3, 16.1, 19.5, 11.3, 10.4, 24.7, 246.0, 273.0, 0.27, 0.75, 0.92, 0.05}},
+      // measured 14.04; feet_lr: issue 6 target 8.0; measured 17.05; knees: issue 6 target 6.0; measured 9.84;
+      // shoulders: issue 6 target 5.0; measured 9.09; hands: issue 6 target 10.0; measured 21.41; mm_core: issue 6
+      // target 60.0; measured 217.2; mm_feet: issue 6 target 90.0; measured 241.1; swap: issue 6 target 0.03; measured
+      // 0.219; detect: issue 6 target 0.95; measured 0.796; outliers: issue 6 target 0.01; measured 0.857.
+      {"near-wall", {6.6, 7.1, 15.9, 6.3, 16.1, 19.5, 11.3, 10.4, 24.5, 246.0, 273.0, 0.27, 0.75, 0.92, 0.05}},
   };
   return bounds;
 }

@@ -571,11 +571,16 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   }
 
   // The silhouette's left edge is fattened more than its right (PoseOptions::occlusion_shift_ratio): the joints found
-  // from its centroid and its width at the waist's row move back. In every view: seen from the front the hips' and
-  // the waist's midpoint lay 0.6-0.9 px left of the truth on seeds 201-203, walking across 0.7 px.
+  // from its centroid and its edges move back, in every view (seen from the front the hips', knees' and feet's
+  // midpoints lay 0.5-1.4 px left of the truth on seeds 201-203). Not the head and neck (from the crown's intensity
+  // edge) nor the shoulders, inset from the torso's edges by their own fitted share (moved, 3.58 -> 3.63 px).
   if (level >= 2 && options_.occlusion_shift_ratio > 0) {
     const double shift_px = options_.occlusion_shift_ratio * left_occlusion_px(person, bbox, depth);
-    for (const Keypoint k : {Keypoint::kWaist, Keypoint::kHipLeft, Keypoint::kHipRight}) point(k).x += shift_px;
+    for (const Keypoint k :
+         {Keypoint::kWaist, Keypoint::kHipLeft, Keypoint::kHipRight, Keypoint::kKneeLeft, Keypoint::kKneeRight,
+          Keypoint::kFootLeft, Keypoint::kFootRight, Keypoint::kHandLeft, Keypoint::kHandRight}) {
+      point(k).x += shift_px;
+    }
   }
   // The trunk's forward lean puts the centre of mass ahead of the pelvis in side views: the waist and the hips
   // move back. Only the reported joints: the head, feet and limbs were found from the silhouette's own centroid.

@@ -73,8 +73,8 @@ struct PoseOptions {
   double waist_lean_ratio = 0.029;
   // The disparity map is the left image's: the background just left of the person is seen by the left camera only,
   // a strip (person's minus background's disparity) wide, and the SAD window gives much of it the person's
-  // disparity. The silhouette's left edge is fattened more than its right, and the waist and hips (from its centroid
-  // and its edges at the waist's row) move right by this share of the strip's width (0: not moved).
+  // disparity. The silhouette's left edge is fattened more than its right, and the joints found from its centroid
+  // and edges (waist, hips, knees, feet, hands) move right by this share of the strip's width (0: not moved).
   double occlusion_shift_ratio = 0.15;
   // Hips moved inward from the silhouette edge, fraction of the half width. Seen from the front the edge at the
   // hips is the hanging arm's, fattened by the SAD window: at 0.5 the hips were 3.5-4.5 px too far out on

@@ -555,7 +555,7 @@ TEST_F(PoseFixture, AWalkerFirstSeenAtTheViewsEdgeHasTheHipsOfASideView) {
               facing_px * (1.0 - options.hip_inward_ratio_lateral) / (1.0 - options.hip_inward_ratio), 1.0);
 }
 
-TEST_F(PoseFixture, TheWaistAndHipsMoveRightByPartOfTheLeftOcclusionStrip) {
+TEST_F(PoseFixture, TheJointsFromTheEdgesMoveRightByPartOfTheLeftOcclusionStrip) {
   // The background at 3 px behind a person at kPersonPx: left of the person the left camera alone sees a strip
   // kPersonPx - 3 px wide, and the silhouette's left edge is fattened by part of it.
   const cv::Mat mask = test::draw_stick_figure();
@@ -566,14 +566,16 @@ TEST_F(PoseFixture, TheWaistAndHipsMoveRightByPartOfTheLeftOcclusionStrip) {
     options.occlusion_shift_ratio = ratio;
     const core::Skeleton s = estimate(mask, options);
     EXPECT_EQ(s.model_level, 5);
-    return std::array<double, 3>{s[Keypoint::kWaist].pixel.x, s[Keypoint::kHipLeft].pixel.x,
-                                 s[Keypoint::kHipRight].pixel.x};
+    return std::array<double, 6>{s[Keypoint::kWaist].pixel.x,     s[Keypoint::kHipLeft].pixel.x,
+                                 s[Keypoint::kHipRight].pixel.x,  s[Keypoint::kFootLeft].pixel.x,
+                                 s[Keypoint::kFootRight].pixel.x, s[Keypoint::kHead].pixel.x};
   };
-  const std::array<double, 3> unmoved = trunk_x(3.0, 0.0);
-  const std::array<double, 3> moved = trunk_x(3.0, 0.15);
-  for (std::size_t i = 0; i < moved.size(); ++i) EXPECT_NEAR(moved[i] - unmoved[i], 0.15 * (kPersonPx - 3.0), 1e-9);
+  const std::array<double, 6> unmoved = trunk_x(3.0, 0.0);
+  const std::array<double, 6> moved = trunk_x(3.0, 0.15);
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(moved[i] - unmoved[i], 0.15 * (kPersonPx - 3.0), 1e-9) << i;
+  EXPECT_DOUBLE_EQ(moved[5], unmoved[5]);  // the head is found from the crown, not from the edges
   // No background disparity beside the person (a plain wall, the view's edge): nothing to undo.
-  const std::array<double, 3> plain = trunk_x(0.0, 0.15);
+  const std::array<double, 6> plain = trunk_x(0.0, 0.15);
   for (std::size_t i = 0; i < plain.size(); ++i) EXPECT_NEAR(plain[i], unmoved[i], 1e-9);
 }
 
