@@ -287,11 +287,13 @@ double hip_inward_ratio(const PoseOptions& options, core::Direction direction) {
 }
 
 // The width of the background strip left of the person that only the left camera sees, pixels: the person's disparity
-// minus the background's, read a block and a half left of the silhouette's box over the torso's rows; 0 where no
+// minus the background's. The background's is read over the upper body's rows in a band wider than the SAD window
+// (whose fattening at the box's edge would otherwise fill it), ending 2 px left of the silhouette's box; 0 where no
 // background disparity is there (the matchable area's edge, a plain wall) or it is not behind the person.
 double left_occlusion_px(const segment::Silhouette& person, const cv::Rect& bbox, const stereo::DepthLookup& depth) {
-  const int block_px = depth.options().block_size;
-  const cv::Rect strip(bbox.x - block_px - 5, bbox.y + bbox.height / 4, block_px + 3, bbox.height / 4 + 1);
+  constexpr int kGapPx = 2;
+  const int width_px = depth.options().block_size + 3;
+  const cv::Rect strip(bbox.x - kGapPx - width_px, bbox.y + bbox.height / 4, width_px, bbox.height / 4 + 1);
   const std::optional<double> background = depth.median_outside_mask(strip, strip.area() / 32);
   if (!background || !(*background < person.disparity_px)) return 0.0;
   return person.disparity_px - *background;
