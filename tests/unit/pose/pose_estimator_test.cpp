@@ -523,7 +523,7 @@ TEST_F(PoseFixture, WalkingAwayNearTheCameraTheFarFootEndsItsOwnLeg) {
 }
 
 TEST_F(PoseFixture, AWalkerFirstSeenAtTheViewsEdgeIsSeenFromTheSideInDepth) {
-  // The first frame of a track, no heading measured yet. Cut by the matchable area's left edge, the person is
+  // The first frame of a track, no heading measured yet. At the matchable area's left edge the person is
   // assumed to walk in: the trunk's centre line lies its half width behind the surface, as seen from the side.
   // Inside the view they are taken to face the camera: its half depth.
   PoseOptions options = hand_made();
@@ -559,7 +559,7 @@ TEST_F(PoseFixture, TheJointsFromTheEdgesMoveRightByPartOfTheLeftOcclusionStrip)
   // The background at 3 px behind a person at kPersonPx: left of the person the left camera alone sees a strip
   // kPersonPx - 3 px wide, and the silhouette's left edge is fattened by part of it.
   const cv::Mat mask = test::draw_stick_figure();
-  const auto trunk_x = [&](double background_px, double ratio) {
+  const auto edge_joints_x = [&](double background_px, double ratio) {
     disparity_ = test::constant_disparity(geometry_.image_size, background_px);
     disparity_.setTo(test::to_fixed(kPersonPx), mask);
     PoseOptions options;
@@ -570,12 +570,12 @@ TEST_F(PoseFixture, TheJointsFromTheEdgesMoveRightByPartOfTheLeftOcclusionStrip)
                                  s[Keypoint::kHipRight].pixel.x,  s[Keypoint::kFootLeft].pixel.x,
                                  s[Keypoint::kFootRight].pixel.x, s[Keypoint::kHead].pixel.x};
   };
-  const std::array<double, 6> unmoved = trunk_x(3.0, 0.0);
-  const std::array<double, 6> moved = trunk_x(3.0, 0.15);
+  const std::array<double, 6> unmoved = edge_joints_x(3.0, 0.0);
+  const std::array<double, 6> moved = edge_joints_x(3.0, 0.15);
   for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(moved[i] - unmoved[i], 0.15 * (kPersonPx - 3.0), 1e-9) << i;
   EXPECT_DOUBLE_EQ(moved[5], unmoved[5]);  // the head is found from the crown, not from the edges
   // No background disparity beside the person (a plain wall, the view's edge): nothing to undo.
-  const std::array<double, 6> plain = trunk_x(0.0, 0.15);
+  const std::array<double, 6> plain = edge_joints_x(0.0, 0.15);
   for (std::size_t i = 0; i < plain.size(); ++i) EXPECT_NEAR(plain[i], unmoved[i], 1e-9);
 }
 
