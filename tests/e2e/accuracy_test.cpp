@@ -56,9 +56,9 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // 6 target 0.01; measured 0.041; speed: issue 6 target 0.05; measured 0.051.
       {"walk-toward", {2.9, 2.7, 2.8, 3.7, 8.1, 8.0, 6.0, 5.0, 10.0, 82.0, 327.0, 0.09, 0.95, 0.11, 0.07}},
       // walk-away (on 2026-12-22) head: issue 6 target 2.9; measured 3.90; neck: issue 6 target 2.7; measured 2.86;
-      // mm_core: issue 6 target 60.0; measured 88.7; mm_feet: issue 6 target 90.0; measured 238.8; swap: issue 6 target
-      // 0.03; measured 0.083; outliers: issue 6 target 0.01; measured 0.130.
-      {"walk-away", {4.5, 3.3, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 101.0, 270.0, 0.14, 0.95, 0.2, 0.05}},
+      // mm_core: issue 6 target 60.0; measured 88.6; mm_feet: issue 6 target 90.0; measured 237.3; swap: issue 6 target
+      // 0.03; measured 0.076; outliers: issue 6 target 0.01; measured 0.130.
+      {"walk-away", {4.5, 3.3, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 101.0, 269.0, 0.13, 0.95, 0.2, 0.05}},
       // walk-diagonal (on 2026-12-22) mm_core: issue 6 target 60.0; measured 77.2; mm_feet: issue 6 target 90.0;
       // measured 177.0; swap: issue 6 target 0.03; measured 0.128; outliers: issue 6 target 0.01; measured 0.075.
       {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 88.0, 201.0, 0.18, 0.95, 0.14, 0.05}},

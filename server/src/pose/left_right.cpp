@@ -28,8 +28,14 @@ constexpr std::size_t kMinHeadingSteps = 3;
 // Before that, a walk toward or away from the camera tells which way the person faces after 2 steps: the centre
 // travels this far along the depth, every step the same way (a glitch is one step, the others hardly move). Without it
 // the feet's sides are a guess (facing the camera) for a track's first 4 frames, wrong for anyone walking away.
-constexpr double kMinEarlyTravelM = 0.07;
+// A walker's first two steps from the silhouette's disparity cover 0.056-0.062 m on walk-away (the first step is
+// short); a person standing still moved at most 0.014 m over two steady steps (stand-wave, 13 synthetic seeds).
+// At 0.07, walk-away's first three frames had the shoulders and hands swapped (seeds 201-203).
+constexpr double kMinEarlyTravelM = 0.045;
 constexpr std::size_t kEarlySteps = 2;
+// Along the depth means clearly so: a diagonal walk's first steps move as much across as along the depth, and taken
+// for a walk away they gave it swaps (walk-diagonal on seeds 301-308, 15.3 -> 15.9 %, at a ratio of 1).
+constexpr double kMinEarlyDepthToSideRatio = 2.0;
 constexpr double kMinEarlyStepShare = 0.25;  // each step covers at least this share of the mean step
 // A person's first box this close to the matchable area's left or right edge (a share of that area's width) has
 // just come in: the segmentation trims a few pixels off the silhouette's edges, and a walker covers one or two
@@ -172,7 +178,9 @@ std::optional<cv::Point2d> HeadingTracker::early_depth_heading() const {
   if (track_.size() < kEarlySteps + 1) return std::nullopt;
   const double travel_z = track_.back().z - track_.front().z;
   const double travel_x = track_.back().x - track_.front().x;
-  if (std::abs(travel_z) < kMinEarlyTravelM || std::abs(travel_z) < std::abs(travel_x)) return std::nullopt;
+  if (std::abs(travel_z) < kMinEarlyTravelM || std::abs(travel_z) < kMinEarlyDepthToSideRatio * std::abs(travel_x)) {
+    return std::nullopt;
+  }
   const double way = travel_z > 0 ? 1.0 : -1.0;
   const double least_step_m = kMinEarlyStepShare * std::abs(travel_z) / static_cast<double>(track_.size() - 1);
   for (std::size_t i = 0; i + 1 < track_.size(); ++i) {

@@ -253,6 +253,28 @@ TEST(HeadingTracker, WalkingAwayTellsTheSidesAfterTwoSteps) {
   EXPECT_DOUBLE_EQ(tracker.side_heading()->y, 1.0);
 }
 
+TEST(HeadingTracker, WalkingAwayWithAShortFirstStepTellsTheSidesAfterTwoSteps) {
+  // The steps of walk-away's first frames (seed 201): the first is short, together they cover 0.056 m.
+  HeadingTracker tracker;
+  for (const double z : {2.7825, 2.8003, 2.8383}) tracker.observe({-0.015, 1.0, z});
+  ASSERT_TRUE(tracker.measured_or_early_heading());
+  EXPECT_DOUBLE_EQ(tracker.measured_or_early_heading()->y, 1.0);
+}
+
+TEST(HeadingTracker, ADiagonalStartIsNotTakenForAWalkAway) {
+  // 0.028 m along the depth and 0.022 m across each step: not clearly along the depth.
+  HeadingTracker tracker;
+  for (int frame = 0; frame < 3; ++frame) tracker.observe({-1.1 + 0.022 * frame, 1.0, 2.77 + 0.028 * frame});
+  EXPECT_FALSE(tracker.measured_or_early_heading());
+}
+
+TEST(HeadingTracker, AStandingSwayIsNoEarlyHeading) {
+  // Two steady steps of 0.007 m, as much as a standing person moved on the synthetic seeds.
+  HeadingTracker tracker;
+  for (int frame = 0; frame < 3; ++frame) tracker.observe({0.0, 1.0, 3.47 + 0.007 * frame});
+  EXPECT_FALSE(tracker.side_heading());
+}
+
 // The matchable area of a 320x240 view for a person at disparity 8: columns 12-315.
 const cv::Rect kMatchable = stereo::matchable_area(cv::Size(320, 240), stereo::StereoOptions{}, 8.0);
 
