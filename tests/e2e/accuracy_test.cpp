@@ -60,31 +60,31 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // 0.03; measured 0.076; outliers: issue 6 target 0.01; measured 0.130.
       {"walk-away", {4.5, 3.3, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 101.0, 269.0, 0.13, 0.95, 0.2, 0.05}},
       // walk-diagonal (on 2026-12-22) mm_core: issue 6 target 60.0; measured 77.2; mm_feet: issue 6 target 90.0;
-      // measured 177.0; swap: issue 6 target 0.03; measured 0.128; outliers: issue 6 target 0.01; measured 0.075.
-      {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 88.0, 201.0, 0.18, 0.95, 0.14, 0.05}},
-      // turn (on 2026-12-22) mm_core: issue 6 target 60.0; measured 60.4; mm_feet: issue 6 target 90.0; measured 134.0;
-      // swap: issue 6 target 0.03; measured 0.078; outliers: issue 6 target 0.01; measured 0.064.
-      {"turn", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 69.0, 152.0, 0.13, 0.95, 0.13, 0.05}},
+      // measured 178.3; swap: issue 6 target 0.03; measured 0.106; outliers: issue 6 target 0.01; measured 0.044.
+      {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 88.0, 202.0, 0.16, 0.95, 0.11, 0.05}},
+      // turn (on 2026-12-22) mm_core: issue 6 target 60.0; measured 60.4; mm_feet: issue 6 target 90.0; measured 132.6;
+      // swap: issue 6 target 0.03; measured 0.064; outliers: issue 6 target 0.01; measured 0.049.
+      {"turn", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 69.0, 150.0, 0.12, 0.95, 0.11, 0.05}},
       // stand-wave (on 2026-12-22) waist: issue 6 target 2.8; measured 2.99; detect: issue 6 target 0.95; measured
       // 0.944; outliers: issue 6 target 0.01; measured 0.072.
       {"stand-wave", {2.9, 2.7, 3.5, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 90.0, 0.03, 0.9, 0.14, 0.05}},
       // clutter (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 105.6; outliers: issue 6 target 0.01; measured
       // 0.036.
       {"clutter", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 120.0, 0.03, 0.95, 0.1, 0.05}},
-      // tour (on 2026-12-22) head: issue 6 target 2.9; measured 2.98; mm_core: issue 6 target 60.0; measured 75.1;
-      // mm_feet: issue 6 target 90.0; measured 172.3; swap: issue 6 target 0.03; measured 0.111; detect: issue 6 target
-      // 0.95; measured 0.928; outliers: issue 6 target 0.01; measured 0.086.
-      {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 85.0, 195.0, 0.17, 0.88, 0.15, 0.05}},
+      // tour (on 2026-12-22) head: issue 6 target 2.9; measured 2.98; mm_core: issue 6 target 60.0; measured 74.8;
+      // mm_feet: issue 6 target 90.0; measured 171.3; swap: issue 6 target 0.03; measured 0.096; detect: issue 6 target
+      // 0.95; measured 0.928; outliers: issue 6 target 0.01; measured 0.083.
+      {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 85.0, 194.0, 0.15, 0.88, 0.15, 0.05}},
       // shadow (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 103.2; outliers: issue 6 target 0.01; measured
       // 0.042.
       {"shadow", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 117.0, 0.03, 0.95, 0.11, 0.05}},
       // near-wall (on 2026-12-22) head: issue 6 target 2.9; measured 5.75; neck: issue 6 target 2.7; measured 6.18;
-      // waist: issue 6 target 2.8; measured 13.90; hips: issue 6 target 3.7; measured 5.52; feet: issue 6 target 7.0;
-      // measured 14.04; feet_lr: issue 6 target 8.0; measured 17.05; knees: issue 6 target 6.0; measured 9.84;
-      // shoulders: issue 6 target 5.0; measured 9.09; hands: issue 6 target 10.0; measured 21.41; mm_core: issue 6
-      // target 60.0; measured 217.2; mm_feet: issue 6 target 90.0; measured 241.1; swap: issue 6 target 0.03; measured
-      // 0.219; detect: issue 6 target 0.95; measured 0.796; outliers: issue 6 target 0.01; measured 0.857.
-      {"near-wall", {6.6, 7.1, 15.9, 6.3, 16.1, 19.5, 11.3, 10.4, 24.5, 246.0, 273.0, 0.27, 0.75, 0.92, 0.05}},
+      // waist: issue 6 target 2.8; measured 13.90; hips: issue 6 target 3.7; measured 5.60; feet: issue 6 target 7.0;
+      // measured 14.05; feet_lr: issue 6 target 8.0; measured 17.25; knees: issue 6 target 6.0; measured 9.94;
+      // shoulders: issue 6 target 5.0; measured 9.07; hands: issue 6 target 10.0; measured 21.25; mm_core: issue 6
+      // target 60.0; measured 217.2; mm_feet: issue 6 target 90.0; measured 240.9; swap: issue 6 target 0.03; measured
+      // 0.226; detect: issue 6 target 0.95; measured 0.786; outliers: issue 6 target 0.01; measured 0.863.
+      {"near-wall", {6.6, 7.1, 15.9, 6.4, 16.1, 19.7, 11.4, 10.4, 24.3, 246.0, 273.0, 0.28, 0.74, 0.93, 0.05}},
   };
   return bounds;
 }

@@ -48,10 +48,20 @@ constexpr double kMaxEvidence = 1.2;  // capped, so that a wrong identity is out
 constexpr double kMaxAssumedEvidence = 0.1;
 constexpr double kVelocitySmoothing = 0.5;  // weight of the newest frame in each foot's image velocity
 constexpr double kMaxFootStepRatio = 0.25;  // a swinging foot moves less per frame (body heights; ~4 m/s at 30 fps)
-// The heading's chord over kHeadingFrames points where the person walked 7 frames ago; in a turn the stride then
-// leaks into the left axis. The heading is turned on by the smoothed turn rate times this many frames (less
-// than 7: the rate is noisy and itself lags).
-constexpr double kHeadingLagFrames = 4.0;
+// The heading's chord over kHeadingFrames points where the person walked kChordLagFrames ago; in a turn the stride
+// then leaks into the left axis. The heading is turned on by the smoothed turn rate: the part of the rate within a
+// straight walk's noise (kTurnRateNoiseRad; walking straight its magnitude's 90th percentile was 0.025 rad a frame
+// on seeds 201-203) by kNoisyLagFrames only, the part beyond it, a turn, by the chord's whole lag. At 4 frames for
+// all of it, a half-circle turn's feet were swapped through much of its second half (turn's swap rate 9.3 % on
+// seeds 201-203, against 7.9 % now); at 7 for all of it, the noise swapped straight walks' feet (shadow on seeds
+// 301-308, 2.8 -> 3.7 %).
+constexpr double kChordLagFrames = 7.0;
+constexpr double kNoisyLagFrames = 4.0;
+constexpr double kTurnRateNoiseRad = 0.03;
+// A heading step no walker turns in one frame (a tight turn is 0.12 rad a frame) is the heading's source changing,
+// the entering guess or the early heading replaced by the measured one: the turn rate starts again from zero. Taken
+// for a turn, it set walk-diagonal's first frames' feet askew (its swap rate 13.7 % against 12.5 % at seeds 201-203).
+constexpr double kMaxTurnStepRad = 0.4;
 constexpr double kTurnRateSmoothing = 0.3;  // weight of the newest frame in the turn rate
 
 // The vote of a pair's floor difference (candidate 0 minus 1, (x, z), depth part stretched) along the left axis.
@@ -227,10 +237,14 @@ SideVote SideKeeper::turned(const SideVote& vote) {
   const double angle_rad = std::atan2(vote.heading_xz.y, vote.heading_xz.x);
   if (last_heading_rad_) {
     const double step_rad = std::remainder(angle_rad - *last_heading_rad_, 2.0 * CV_PI);
-    turn_rate_ = kTurnRateSmoothing * step_rad + (1.0 - kTurnRateSmoothing) * turn_rate_;
+    turn_rate_ = std::abs(step_rad) > kMaxTurnStepRad
+                     ? 0.0
+                     : kTurnRateSmoothing * step_rad + (1.0 - kTurnRateSmoothing) * turn_rate_;
   }
   last_heading_rad_ = angle_rad;
-  const double now_rad = angle_rad + turn_rate_ * kHeadingLagFrames;
+  const double beyond_noise_rad = std::copysign(std::max(0.0, std::abs(turn_rate_) - kTurnRateNoiseRad), turn_rate_);
+  const double now_rad =
+      angle_rad + turn_rate_ * kNoisyLagFrames + beyond_noise_rad * (kChordLagFrames - kNoisyLagFrames);
   return lateral_vote(vote.difference_xz, {std::cos(now_rad), std::sin(now_rad)});
 }
 

@@ -205,10 +205,11 @@ TEST(SideKeeper, AGlitchDoesNotSetAFootMoving) {
 }
 
 TEST(SideKeeper, FollowsTheHeadingThroughATurn) {
-  // A steady turn of 0.08 rad a frame (radius 0.5 m at 1.2 m/s); the heading given lags it by 4 frames. The
+  // A steady turn of 0.08 rad a frame (radius 0.5 m at 1.2 m/s); the heading given lags it by 7 frames, as the
+  // HeadingTracker's chord over 15 frames does. The
   // left foot is 0.1 m to the left and 0.5 m behind the right one: along the lagging heading's left axis the
   // stride outweighs the step width, and each frame's vote on its own names the wrong foot.
-  constexpr double kTurnRad = 0.08, kLagFrames = 4.0;
+  constexpr double kTurnRad = 0.08, kLagFrames = 7.0;
   SideKeeper keeper;
   int left = kUnknownSide;
   for (int frame = 0; frame < 12; ++frame) {
@@ -222,6 +223,25 @@ TEST(SideKeeper, FollowsTheHeadingThroughATurn) {
     left = keeper.assign({cv::Point2d(100, 200), cv::Point2d(160, 200)}, vote, true, 120.0);
   }
   EXPECT_EQ(left, 0);
+}
+
+TEST(SideKeeper, AHeadingThatChangesItsSourceIsNoTurn) {
+  // The entering guess (walking to +x) is replaced by the measured heading, 0.93 rad away, in one frame. The feet
+  // are 0.2 m apart along the measured heading's left axis: taken for a turn of that rate, the heading would be
+  // turned on by two radians and the vote would name the wrong foot.
+  const cv::Point3d right(0.0, 1.0, 4.0);
+  const auto feet_along = [&right](const cv::Point2d& heading) {
+    const cv::Point2d left_axis(-heading.y, heading.x);
+    const cv::Point2d difference = left_axis * 0.2;
+    return std::array<cv::Point3d, 2>{right + cv::Point3d(difference.x, 0.0, difference.y / kShinDepthStretch), right};
+  };
+  const cv::Point2d guessed(1.0, 0.0), measured(0.6, 0.8);
+  SideKeeper keeper;
+  const std::array<cv::Point2d, 2> image = {cv::Point2d(100, 200), cv::Point2d(160, 200)};
+  ASSERT_EQ(keeper.assign(image, heading_vote(feet_along(guessed), guessed), true, 120.0), 0);
+  const double before = keeper.evidence();
+  EXPECT_EQ(keeper.assign(image, heading_vote(feet_along(measured), measured), true, 120.0), 0);
+  EXPECT_GT(keeper.evidence(), before);  // the vote agreed
 }
 
 TEST(HeadingTracker, AStartingWalkGetsItsHeadingWithinAFewFrames) {
