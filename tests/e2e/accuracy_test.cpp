@@ -45,46 +45,46 @@ constexpr Bounds kIssue6 = {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 
 // value measured (see each row's comment: issue 6 target; measured on 2026-12-22, seeds 101 and 102).
 const std::map<std::string, Bounds>& scenario_bounds() {
   static const std::map<std::string, Bounds> bounds = {
-      // walk-left-right (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 104.6; outliers: issue 6 target 0.01;
+      // walk-left-right (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 104.1; outliers: issue 6 target 0.01;
       // measured 0.030.
-      {"walk-left-right", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 119.0, 0.03, 0.95, 0.09, 0.05}},
-      // walk-right-left (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 113.3; outliers: issue 6 target 0.01;
+      {"walk-left-right", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 118.0, 0.03, 0.95, 0.09, 0.05}},
+      // walk-right-left (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 111.8; outliers: issue 6 target 0.01;
       // measured 0.071.
-      {"walk-right-left", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 129.0, 0.03, 0.95, 0.14, 0.05}},
+      {"walk-right-left", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 127.0, 0.03, 0.95, 0.14, 0.05}},
       // walk-toward (on 2026-12-22) feet: issue 6 target 7.0; measured 7.10; mm_core: issue 6 target 60.0; measured
-      // 72.0; mm_feet: issue 6 target 90.0; measured 288.6; swap: issue 6 target 0.03; measured 0.034; outliers: issue
+      // 72.0; mm_feet: issue 6 target 90.0; measured 288.2; swap: issue 6 target 0.03; measured 0.034; outliers: issue
       // 6 target 0.01; measured 0.041; speed: issue 6 target 0.05; measured 0.051.
-      {"walk-toward", {2.9, 2.7, 2.8, 3.7, 8.1, 8.0, 6.0, 5.0, 10.0, 82.0, 327.0, 0.09, 0.95, 0.11, 0.07}},
+      {"walk-toward", {2.9, 2.7, 2.8, 3.7, 8.1, 8.0, 6.0, 5.0, 10.0, 82.0, 326.0, 0.09, 0.95, 0.11, 0.07}},
       // walk-away (on 2026-12-22) head: issue 6 target 2.9; measured 3.90; neck: issue 6 target 2.7; measured 2.86;
       // mm_core: issue 6 target 60.0; measured 88.6; mm_feet: issue 6 target 90.0; measured 237.3; swap: issue 6 target
       // 0.03; measured 0.076; outliers: issue 6 target 0.01; measured 0.130.
       {"walk-away", {4.5, 3.3, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 101.0, 269.0, 0.13, 0.95, 0.2, 0.05}},
       // walk-diagonal (on 2026-12-22) mm_core: issue 6 target 60.0; measured 77.2; mm_feet: issue 6 target 90.0;
-      // measured 178.3; swap: issue 6 target 0.03; measured 0.106; outliers: issue 6 target 0.01; measured 0.044.
+      // measured 178.3; swap: issue 6 target 0.03; measured 0.102; outliers: issue 6 target 0.01; measured 0.048.
       {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 88.0, 202.0, 0.16, 0.95, 0.11, 0.05}},
-      // turn (on 2026-12-22) mm_core: issue 6 target 60.0; measured 60.4; mm_feet: issue 6 target 90.0; measured 132.6;
-      // swap: issue 6 target 0.03; measured 0.064; outliers: issue 6 target 0.01; measured 0.049.
-      {"turn", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 69.0, 150.0, 0.12, 0.95, 0.11, 0.05}},
+      // turn (on 2026-12-22) mm_core: issue 6 target 60.0; measured 60.6; mm_feet: issue 6 target 90.0; measured 132.6;
+      // swap: issue 6 target 0.03; measured 0.061; outliers: issue 6 target 0.01; measured 0.052.
+      {"turn", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 69.0, 150.0, 0.12, 0.95, 0.12, 0.05}},
       // stand-wave (on 2026-12-22) waist: issue 6 target 2.8; measured 2.99; detect: issue 6 target 0.95; measured
       // 0.944; outliers: issue 6 target 0.01; measured 0.072.
       {"stand-wave", {2.9, 2.7, 3.5, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 90.0, 0.03, 0.9, 0.14, 0.05}},
-      // clutter (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 105.6; outliers: issue 6 target 0.01; measured
-      // 0.036.
-      {"clutter", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 120.0, 0.03, 0.95, 0.1, 0.05}},
-      // tour (on 2026-12-22) head: issue 6 target 2.9; measured 2.98; mm_core: issue 6 target 60.0; measured 74.8;
-      // mm_feet: issue 6 target 90.0; measured 171.3; swap: issue 6 target 0.03; measured 0.096; detect: issue 6 target
-      // 0.95; measured 0.928; outliers: issue 6 target 0.01; measured 0.083.
+      // clutter (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 105.7; outliers: issue 6 target 0.01; measured
+      // 0.030.
+      {"clutter", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 120.0, 0.03, 0.95, 0.09, 0.05}},
+      // tour (on 2026-12-22) head: issue 6 target 2.9; measured 2.98; mm_core: issue 6 target 60.0; measured 74.6;
+      // mm_feet: issue 6 target 90.0; measured 171.5; swap: issue 6 target 0.03; measured 0.100; detect: issue 6 target
+      // 0.95; measured 0.928; outliers: issue 6 target 0.01; measured 0.082.
       {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 85.0, 194.0, 0.15, 0.88, 0.15, 0.05}},
-      // shadow (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 103.2; outliers: issue 6 target 0.01; measured
+      // shadow (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 103.5; outliers: issue 6 target 0.01; measured
       // 0.042.
       {"shadow", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 117.0, 0.03, 0.95, 0.11, 0.05}},
       // near-wall (on 2026-12-22) head: issue 6 target 2.9; measured 5.75; neck: issue 6 target 2.7; measured 6.18;
-      // waist: issue 6 target 2.8; measured 13.90; hips: issue 6 target 3.7; measured 5.60; feet: issue 6 target 7.0;
-      // measured 14.05; feet_lr: issue 6 target 8.0; measured 17.25; knees: issue 6 target 6.0; measured 9.94;
-      // shoulders: issue 6 target 5.0; measured 9.07; hands: issue 6 target 10.0; measured 21.25; mm_core: issue 6
-      // target 60.0; measured 217.2; mm_feet: issue 6 target 90.0; measured 240.9; swap: issue 6 target 0.03; measured
-      // 0.226; detect: issue 6 target 0.95; measured 0.786; outliers: issue 6 target 0.01; measured 0.863.
-      {"near-wall", {6.6, 7.1, 15.9, 6.4, 16.1, 19.7, 11.4, 10.4, 24.3, 246.0, 273.0, 0.28, 0.74, 0.93, 0.05}},
+      // waist: issue 6 target 2.8; measured 13.90; hips: issue 6 target 3.7; measured 5.59; feet: issue 6 target 7.0;
+      // measured 14.07; feet_lr: issue 6 target 8.0; measured 17.27; knees: issue 6 target 6.0; measured 9.93;
+      // shoulders: issue 6 target 5.0; measured 9.10; hands: issue 6 target 10.0; measured 21.39; mm_core: issue 6
+      // target 60.0; measured 217.2; mm_feet: issue 6 target 90.0; measured 241.1; swap: issue 6 target 0.03; measured
+      // 0.228; detect: issue 6 target 0.95; measured 0.786; outliers: issue 6 target 0.01; measured 0.863.
+      {"near-wall", {6.6, 7.1, 15.9, 6.4, 16.1, 19.7, 11.4, 10.4, 24.4, 246.0, 273.0, 0.28, 0.74, 0.93, 0.05}},
   };
   return bounds;
 }

@@ -16,7 +16,10 @@ constexpr double kDepthScalePx = 0.4;           // a disparity difference of thi
 constexpr double kSeparationScaleRatio = 0.08;  // an image separation of this much (body heights) is clear
 constexpr double kStationaryWeight = 0.3;       // facing the camera is only assumed when standing
 // The continuity of a pair is certain when matching it the other way round costs this much more (body heights).
-constexpr double kContinuityScaleRatio = 0.1;
+// At 0.1 the identity carried through frames where the feet are a few pixels apart (far away, or crossing) held
+// against the votes after it: the swap rate pooled on seeds 201-203 was 4.80 % against 4.47 (301-308: 5.52
+// against 5.09; 101/102: 4.00 against 3.84); at 0.3 the votes' noise swaps the feet instead.
+constexpr double kContinuityScaleRatio = 0.2;
 constexpr double kFacingVoteWeight = 2.0;  // the image order facing or backing the camera outweighs depth order
 constexpr double kLateralScaleM = 0.1;     // separation along the left axis that is clear evidence
 constexpr std::size_t kHeadingFrames = 15;

@@ -225,6 +225,17 @@ TEST(SideKeeper, FollowsTheHeadingThroughATurn) {
   EXPECT_EQ(left, 0);
 }
 
+TEST(SideKeeper, FeetAFewPixelsApartAreNoSureIdentity) {
+  // A person 60 px tall (far away) with the feet 6 px apart: carrying the identity over is uncertain there, and two
+  // disagreeing votes of 0.45 outweigh it.
+  SideKeeper keeper;
+  const std::array<cv::Point2d, 2> feet = {cv::Point2d(100, 200), cv::Point2d(106, 200)};
+  ASSERT_EQ(keeper.assign(feet, SideVote{0, 1.0}, true, 60.0), 0);
+  ASSERT_EQ(keeper.assign(feet, SideVote{0, 1.0}, true, 60.0), 0);
+  EXPECT_EQ(keeper.assign(feet, SideVote{1, 0.45}, true, 60.0), 0);
+  EXPECT_EQ(keeper.assign(feet, SideVote{1, 0.45}, true, 60.0), 1);
+}
+
 TEST(SideKeeper, AHeadingThatChangesItsSourceIsNoTurn) {
   // The entering guess (walking to +x) is replaced by the measured heading, 0.93 rad away, in one frame. The feet
   // are 0.2 m apart along the measured heading's left axis: taken for a turn of that rate, the heading would be
