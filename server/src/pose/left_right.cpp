@@ -51,19 +51,19 @@ constexpr double kMaxEvidence = 1.2;  // capped, so that a wrong identity is out
 constexpr double kMaxAssumedEvidence = 0.1;
 constexpr double kVelocitySmoothing = 0.5;  // weight of the newest frame in each foot's image velocity
 constexpr double kMaxFootStepRatio = 0.25;  // a swinging foot moves less per frame (body heights; ~4 m/s at 30 fps)
-// The heading's chord over kHeadingFrames points where the person walked kChordLagFrames ago; in a turn the stride
-// then leaks into the left axis. The heading is turned on by the smoothed turn rate: the part of the rate within a
-// straight walk's noise (kTurnRateNoiseRad; walking straight its magnitude's 90th percentile was 0.025 rad a frame
-// on seeds 201-203) by kNoisyLagFrames only, the part beyond it, a turn, by the chord's whole lag. At 4 frames for
-// all of it, a half-circle turn's feet were swapped through much of its second half (turn's swap rate 9.3 % on
-// seeds 201-203, against 7.9 % now); at 7 for all of it, the noise swapped straight walks' feet (shadow on seeds
-// 301-308, 2.8 -> 3.7 %).
+// The heading's chord over kHeadingFrames points where the person walked kChordLagFrames frames ago; in a turn the
+// stride then leaks into the left axis. The heading is turned on by the smoothed turn rate: the part of the rate
+// within a straight walk's noise (kTurnRateNoiseRad; walking straight, its magnitude's 90th percentile was 0.025 rad
+// a frame on seeds 201-203) by kNoisyLagFrames only, the part beyond it, a turn, by the chord's whole lag. With 4
+// frames for all of it, a half-circle turn's feet were swapped through much of its second half (turn's swap rate on
+// seeds 201-203: 9.3 % against 7.9); with 7 for all of it, the noise swapped straight walks' feet (shadow's on
+// seeds 301-308: 3.7 % against 2.8).
 constexpr double kChordLagFrames = 7.0;
 constexpr double kNoisyLagFrames = 4.0;
 constexpr double kTurnRateNoiseRad = 0.03;
 // A heading step no walker turns in one frame (a tight turn is 0.12 rad a frame) is the heading's source changing,
 // the entering guess or the early heading replaced by the measured one: the turn rate starts again from zero. Taken
-// for a turn, it set walk-diagonal's first frames' feet askew (its swap rate 13.7 % against 12.5 % at seeds 201-203).
+// for a turn, it set walk-diagonal's first frames' feet askew (its swap rate 13.7 % against 12.8 % on seeds 201-203).
 constexpr double kMaxTurnStepRad = 0.4;
 constexpr double kTurnRateSmoothing = 0.3;  // weight of the newest frame in the turn rate
 
