@@ -81,7 +81,7 @@ JointDepth::JointDepth(const PoseOptions& options, const stereo::DepthLookup& de
   }
 }
 
-double JointDepth::side_offset_m(Keypoint k) const {
+double JointDepth::signed_half_width_m(Keypoint k) const {
   double half_width_ratio = 0.0, sign = 0.0;
   switch (k) {
     case Keypoint::kHipLeft:
@@ -97,10 +97,27 @@ double JointDepth::side_offset_m(Keypoint k) const {
     default:
       return 0.0;
   }
+  return centre_depth_m_ ? sign * half_width_ratio * trunk_height_m() : 0.0;
+}
+
+double JointDepth::side_offset_m(Keypoint k) const {
   // Standing still there is no heading: which side is nearer is unknown, so none is moved.
-  if (!trunk_.heading_xz || !centre_depth_m_) return 0.0;
+  if (!trunk_.heading_xz) return 0.0;
   // The person's left axis on the floor is (-heading.z, heading.x) (pose/left_right.h): its z part is heading.x.
-  return sign * half_width_ratio * trunk_height_m() * trunk_.heading_xz->x;
+  return signed_half_width_m(k) * trunk_.heading_xz->x;
+}
+
+cv::Point2d JointDepth::side_joint_pixel(Keypoint k, const cv::Point2d& pixel) const {
+  const bool hip = k == Keypoint::kHipLeft || k == Keypoint::kHipRight;
+  const bool shoulder = k == Keypoint::kShoulderLeft || k == Keypoint::kShoulderRight;
+  const std::optional<cv::Point2d> centre_px = hip ? std::optional<cv::Point2d>(trunk_.waist) : trunk_.neck;
+  if (!trunk_.heading_xz || !(hip || shoulder) || !centre_px) return pixel;
+  const std::optional<cv::Point3d> centre = point_of(hip ? Keypoint::kWaist : Keypoint::kNeck, *centre_px);
+  const std::optional<cv::Point3d> joint = point_of(k, pixel);
+  if (!centre || !joint) return pixel;
+  // The left axis's x part is -heading.z (side_offset_m takes its z part).
+  const double x_m = centre->x - signed_half_width_m(k) * trunk_.heading_xz->y;
+  return {depth_.geometry().project(cv::Point3d(x_m, joint->y, joint->z)).x, pixel.y};
 }
 
 double JointDepth::trunk_height_m() const { return trunk_.height_px * *centre_depth_m_ / depth_.geometry().focal_px; }

@@ -8,7 +8,8 @@
 // lean) where the camera sees the person's front, up to the neck (the head takes the line at the neck's row and its
 // centre's offset ahead of the neck along the way the person faces); seen from the side, the head's band (above the
 // swinging arms, which pass in front of the torso once a stride) is blended in (PoseOptions::head_depth_weight); hips
-// and shoulders then move by their half width along the person's left axis (the near side toward the camera). Feet and
+// and shoulders then move by their half width along the person's left axis (the near side toward the camera), in
+// depth and across the image from the centre line at the waist and the neck (side_joint_pixel). Feet and
 // knees take the band of their own leg above (around) them, a strip along the leg's line, pushed back by
 // joint_depth_offset_m, a foot also by its length ahead of the shin along the heading. Hands keep their own disparity
 // (they swing). Thread-safety: immutable after construction.
@@ -53,15 +54,22 @@ class JointDepth {
   // The 3D point of joint k at pixel from its body part; nullopt when the model has none for it (hands, or no
   // disparity in the part): then the joint takes its own look-up.
   std::optional<cv::Point3d> point_of(core::Keypoint k, const cv::Point2d& pixel) const;
+  // Where hip or shoulder k lies in the image by the trunk's model: the centre line at the waist (the neck) moved by
+  // the joint's half width along the person's left axis, at the joint's own depth. Seen from the side the
+  // silhouette's edges say nothing about these joints, which project near the centre line's column and apart only
+  // by perspective; seen from the front the half width matches the edges and is steadier. pixel itself for other
+  // joints, without a heading (standing: which side is nearer is unknown) or without a depth.
+  cv::Point2d side_joint_pixel(core::Keypoint k, const cv::Point2d& pixel) const;
   // Depth (z, metres) of the trunk's centre line at the middle of the torso; nullopt without a disparity.
   std::optional<double> centre_depth_m() const { return centre_depth_m_; }
   // Change of the centre line's depth per image row downward (metres per pixel).
   double depth_slope_m_per_px() const { return slope_m_per_px_; }
 
  private:
-  double side_offset_m(core::Keypoint k) const;     // z offset of a left/right trunk joint
-  double forward_offset_m(core::Keypoint k) const;  // z offset of the head ahead of the neck
-  double trunk_height_m() const;                    // the body's height at the centre line's depth (set)
+  double signed_half_width_m(core::Keypoint k) const;  // a left/right trunk joint's offset along the left axis
+  double side_offset_m(core::Keypoint k) const;        // its z part
+  double forward_offset_m(core::Keypoint k) const;     // z offset of the head ahead of the neck
+  double trunk_height_m() const;                       // the body's height at the centre line's depth (set)
   std::optional<double> leg_depth_m(core::Keypoint k, const cv::Point2d& pixel) const;
   // The disparity of the leg's band from `from` to `to` (PoseOptions::leg_band_half_width_ratio).
   std::optional<double> leg_band_disparity(const cv::Point2d& from, const cv::Point2d& to) const;

@@ -622,6 +622,9 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
         TrunkInputs{level >= 3 ? std::optional<cv::Point2d>(point(Keypoint::kNeck)) : std::nullopt,
                     level >= 3 ? std::optional<cv::Point2d>(point(Keypoint::kHead)) : std::nullopt,
                     point(Keypoint::kWaist), body.com, body.height_px, person.disparity_px, direction, side_heading});
+    // The hips and shoulders where the trunk's model puts them (JointDepth::side_joint_pixel): after the side
+    // evidence, which took their pixels' order, and before their depth, which is looked up at the pixel.
+    for (const Keypoint k : core::keypoints_of_level(level)) point(k) = body_parts->side_joint_pixel(k, point(k));
   }
   for (const Keypoint k : core::keypoints_of_level(level)) {
     emit(skeleton, k, point(k), person, depth, options_.joint_depth_offset_m, body_parts ? &*body_parts : nullptr);

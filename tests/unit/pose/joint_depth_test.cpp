@@ -70,6 +70,57 @@ TEST_F(JointDepthTest, SideViewUsesTheHalfWidthAndMovesTheHipsApart) {
   EXPECT_NEAR(left_z - right_z, 2.0 * options_.hip_half_width_ratio * height_m, 1e-9);
 }
 
+TEST_F(JointDepthTest, SeenFromTheSideTheHipsProjectOnTheWaistsVerticalApartByPerspective) {
+  // The torso moved 70 px right of the image's centre, where perspective tells the hips apart.
+  mask_.setTo(0);
+  disparity16_.setTo(-16);
+  mask_(cv::Rect(220, 60, 21, 60)).setTo(255);
+  disparity16_(cv::Rect(220, 60, 21, 60)).setTo(to_fixed(kTorsoPx));
+  trunk_.neck = cv::Point2d(230, 60);
+  trunk_.waist = trunk_.com = cv::Point2d(230, 119);
+  trunk_.direction = core::Direction::kLeftToRight;
+  trunk_.heading_xz = cv::Point2d(1.0, 0.0);
+  const stereo::DepthLookup lookup(disparity16_, geometry_, stereo_options_, mask_);
+  const JointDepth depth(options_, lookup, trunk_);
+  // The silhouette's edges put the hips 6 px either side of the waist; seen from the side they have its x.
+  const cv::Point2d left = depth.side_joint_pixel(Keypoint::kHipLeft, {224, 119});
+  const cv::Point2d right = depth.side_joint_pixel(Keypoint::kHipRight, {236, 119});
+  const cv::Point3d waist = *depth.point_of(Keypoint::kWaist, trunk_.waist);
+  EXPECT_NEAR(depth.point_of(Keypoint::kHipLeft, left)->x, waist.x, 1e-9);
+  EXPECT_NEAR(depth.point_of(Keypoint::kHipRight, right)->x, waist.x, 1e-9);
+  EXPECT_DOUBLE_EQ(left.y, 119.0);
+  // Right of the image centre the nearer (right) hip projects farther right.
+  ASSERT_GT(waist.x, 0.0);
+  const double left_z = depth.point_of(Keypoint::kHipLeft, left)->z;
+  const double right_z = depth.point_of(Keypoint::kHipRight, right)->z;
+  ASSERT_LT(right_z, left_z);
+  EXPECT_NEAR(right.x - left.x, geometry_.focal_px * waist.x * (1.0 / right_z - 1.0 / left_z), 1e-9);
+}
+
+TEST_F(JointDepthTest, SeenFromTheFrontTheShouldersLieTheirHalfWidthFromTheNeck) {
+  trunk_.direction = core::Direction::kFrontToBack;
+  trunk_.heading_xz = cv::Point2d(0.0, 1.0);  // walking away: the person's left is the image's left
+  const stereo::DepthLookup lookup(disparity16_, geometry_, stereo_options_, mask_);
+  const JointDepth depth(options_, lookup, trunk_);
+  const cv::Point2d left = depth.side_joint_pixel(Keypoint::kShoulderLeft, {150, 62});
+  const cv::Point2d right = depth.side_joint_pixel(Keypoint::kShoulderRight, {171, 62});
+  const double height_m = trunk_.height_px * *depth.centre_depth_m() / geometry_.focal_px;
+  const double neck_x = depth.point_of(Keypoint::kNeck, *trunk_.neck)->x;
+  EXPECT_NEAR(depth.point_of(Keypoint::kShoulderLeft, left)->x, neck_x - options_.shoulder_half_width_ratio * height_m,
+              1e-9);
+  EXPECT_NEAR(depth.point_of(Keypoint::kShoulderRight, right)->x,
+              neck_x + options_.shoulder_half_width_ratio * height_m, 1e-9);
+}
+
+TEST_F(JointDepthTest, WithoutAHeadingTheSideJointsKeepTheirPixels) {
+  const stereo::DepthLookup lookup(disparity16_, geometry_, stereo_options_, mask_);
+  const JointDepth depth(options_, lookup, trunk_);
+  EXPECT_EQ(depth.side_joint_pixel(Keypoint::kHipLeft, {154, 119}), cv::Point2d(154, 119));
+  trunk_.heading_xz = cv::Point2d(1.0, 0.0);
+  const JointDepth walking(options_, lookup, trunk_);
+  EXPECT_EQ(walking.side_joint_pixel(Keypoint::kKneeLeft, {154, 150}), cv::Point2d(154, 150));  // not a trunk joint
+}
+
 TEST_F(JointDepthTest, ATiltedTorsoSlopesTheTrunkJoints) {
   disparity16_(cv::Rect(153, 60, 15, 30)).setTo(to_fixed(9.0));  // upper half nearer: leaning toward the camera
   const stereo::DepthLookup lookup(disparity16_, geometry_, stereo_options_, mask_);

@@ -540,19 +540,24 @@ TEST_F(PoseFixture, AWalkerFirstSeenAtTheViewsEdgeIsSeenFromTheSideInDepth) {
 }
 
 TEST_F(PoseFixture, AWalkerFirstSeenAtTheViewsEdgeHasTheHipsOfASideView) {
-  // Seen from the side both hips lie near the middle of the body's width, from the front a quarter in from each
-  // edge: a person first seen at the edge, assumed to walk in, gets the side view's hips before the walk is measured.
+  // Seen from the side both hips lie on the waist's vertical, apart in the image by perspective only; from the front
+  // a quarter in from each edge. A person first seen at the edge, assumed to walk in, gets the side view's hips
+  // before the walk is measured.
   const PoseOptions options = hand_made();
-  const auto first_frame_hip_spread = [&](const cv::Mat& mask) {
-    const core::Skeleton s = first_frame(mask, options);
-    EXPECT_TRUE(s[Keypoint::kHipLeft].found && s[Keypoint::kHipRight].found);
-    return std::abs(s[Keypoint::kHipLeft].pixel.x - s[Keypoint::kHipRight].pixel.x);
-  };
   const cv::Mat inside = test::draw_stick_figure();
-  const double facing_px = first_frame_hip_spread(inside);
-  EXPECT_GT(facing_px, 5.0);
-  EXPECT_NEAR(first_frame_hip_spread(at_matchable_left_edge(inside)),
-              facing_px * (1.0 - options.hip_inward_ratio_lateral) / (1.0 - options.hip_inward_ratio), 1.0);
+  const core::Skeleton facing = first_frame(inside, options);
+  ASSERT_TRUE(facing[Keypoint::kHipLeft].found && facing[Keypoint::kHipRight].found);
+  EXPECT_GT(std::abs(facing[Keypoint::kHipLeft].pixel.x - facing[Keypoint::kHipRight].pixel.x), 5.0);
+  const core::Skeleton entering = first_frame(at_matchable_left_edge(inside), options);
+  ASSERT_TRUE(entering[Keypoint::kHipLeft].found && entering[Keypoint::kHipRight].found);
+  const cv::Point3d waist = entering[Keypoint::kWaist].position_m;
+  for (const Keypoint k : {Keypoint::kHipLeft, Keypoint::kHipRight}) {
+    EXPECT_NEAR(entering[k].position_m.x, waist.x, 1e-9) << core::name_of(k);
+  }
+  // Walking in from the left, the right hip is the nearer: left of the image's centre it projects farther left.
+  ASSERT_LT(waist.x, 0.0);
+  EXPECT_LT(entering[Keypoint::kHipRight].position_m.z, entering[Keypoint::kHipLeft].position_m.z);
+  EXPECT_LT(entering[Keypoint::kHipRight].pixel.x, entering[Keypoint::kHipLeft].pixel.x);
 }
 
 TEST_F(PoseFixture, TheJointsFromTheEdgesMoveRightByPartOfTheLeftOcclusionStrip) {
