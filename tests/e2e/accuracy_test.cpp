@@ -62,19 +62,20 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // walk-diagonal (on 2026-12-22) mm_core: issue 6 target 60.0; measured 77.2; mm_feet: issue 6 target 90.0;
       // measured 178.3; swap: issue 6 target 0.03; measured 0.102; outliers: issue 6 target 0.01; measured 0.048.
       {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 88.0, 202.0, 0.16, 0.95, 0.11, 0.05}},
-      // turn (on 2026-12-22) mm_core: issue 6 target 60.0; measured 60.6; mm_feet: issue 6 target 90.0; measured 132.6;
-      // swap: issue 6 target 0.03; measured 0.061; outliers: issue 6 target 0.01; measured 0.052.
-      {"turn", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 69.0, 150.0, 0.12, 0.95, 0.12, 0.05}},
+      // turn (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 132.6; swap: issue 6 target 0.03; measured 0.061;
+      // outliers: issue 6 target 0.01; measured 0.052. (mm_core met on 2026-12-24: 55.6, was 60.6.)
+      {"turn", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 150.0, 0.12, 0.95, 0.12, 0.05}},
       // stand-wave (on 2026-12-22) waist: issue 6 target 2.8; measured 2.99; detect: issue 6 target 0.95; measured
       // 0.944; outliers: issue 6 target 0.01; measured 0.072.
       {"stand-wave", {2.9, 2.7, 3.5, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 90.0, 0.03, 0.9, 0.14, 0.05}},
       // clutter (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 105.7; outliers: issue 6 target 0.01; measured
       // 0.030.
       {"clutter", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 120.0, 0.03, 0.95, 0.09, 0.05}},
-      // tour (on 2026-12-22) head: issue 6 target 2.9; measured 2.98; mm_core: issue 6 target 60.0; measured 74.6;
+      // tour (on 2026-12-22) head: issue 6 target 2.9; measured 2.98; mm_core: issue 6 target 60.0; measured 69.1 (on
+      // 2026-12-24; was 74.6);
       // mm_feet: issue 6 target 90.0; measured 171.5; swap: issue 6 target 0.03; measured 0.100; detect: issue 6 target
       // 0.95; measured 0.928; outliers: issue 6 target 0.01; measured 0.082.
-      {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 85.0, 194.0, 0.15, 0.88, 0.15, 0.05}},
+      {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 79.0, 194.0, 0.15, 0.88, 0.15, 0.05}},
       // shadow (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 103.5; outliers: issue 6 target 0.01; measured
       // 0.042.
       {"shadow", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 117.0, 0.03, 0.95, 0.11, 0.05}},
