@@ -87,7 +87,9 @@ struct PoseOptions {
   // the front) or half width (from the side), blended by the heading; hips and shoulders then their half width
   // (fractions of the person's height) toward or away from the camera.
   bool trunk_depth_from_torso = true;  // false: each joint its own disparity (report 3.3)
-  double torso_inner_fraction = 0.5;   // middle fraction of each torso row used (edges are fattened by SAD)
+  // Middle fraction of each torso row used: the SAD window mixes the background into the row's ends. 0.5 left the
+  // trunk's 3D error pooled over seeds 201-203 at 53.9 mm, 0.35 52.7 (the trunk ~7 mm nearer at every distance).
+  double torso_inner_fraction = 0.35;
   // The centre line behind the surface seen from the front. Less than the synthetic pelvis's half depth (0.11 m):
   // at 0.10 the waist came out 21-38 mm too far from the front or back (stand-wave, walk-toward, walk-away on
   // seeds 201-203); at 0.08 the trunk's 3D error pooled 65.1 -> 64.2 mm there, 69.8 -> 68.3 on 301-308.

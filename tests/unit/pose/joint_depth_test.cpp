@@ -56,6 +56,22 @@ TEST_F(JointDepthTest, TrunkJointsTakeTheTorsoInteriorPlusTheHalfDepth) {
   EXPECT_FALSE(depth.point_of(Keypoint::kHandLeft, {140, 110}).has_value());  // hands keep their own look-up
 }
 
+TEST_F(JointDepthTest, ANarrowTorsoFarAwayTakesOnlyItsCleanMiddle) {
+  // A torso 24 px wide (0.3 m at 3 m): the SAD window mixes the background into 8 px inside each edge, a third of
+  // the row; the middle half of the row would be one third mixed, more than the interquartile mean drops.
+  mask_.setTo(0);
+  disparity16_.setTo(-16);
+  mask_(cv::Rect(150, 60, 24, 60)).setTo(255);
+  disparity16_(cv::Rect(150, 60, 24, 60)).setTo(to_fixed(5.0));
+  disparity16_(cv::Rect(158, 60, 8, 60)).setTo(to_fixed(kTorsoPx));
+  trunk_.neck = cv::Point2d(161, 60);
+  trunk_.waist = trunk_.com = cv::Point2d(161, 119);
+  const stereo::DepthLookup lookup(disparity16_, geometry_, stereo_options_, mask_);
+  const JointDepth depth(options_, lookup, trunk_);
+  ASSERT_TRUE(depth.centre_depth_m());
+  EXPECT_NEAR(*depth.centre_depth_m(), torso_depth_m() + options_.trunk_half_depth_m, 1e-9);
+}
+
 TEST_F(JointDepthTest, SideViewUsesTheHalfWidthAndMovesTheHipsApart) {
   trunk_.direction = core::Direction::kLeftToRight;
   trunk_.heading_xz = cv::Point2d(1.0, 0.0);  // walking toward image right
