@@ -46,6 +46,11 @@ int run_evaluate(const EvaluateArgs& args) {
   std::cout << "Per recording\n"
             << eval::summary_table(reports) << "\nPer scenario\n"
             << eval::summary_table(scenarios);
+  std::cout << "\nPer scenario, by distance\n";
+  for (const eval::EvaluationReport& scenario : scenarios) {
+    const std::string by_depth = scenario.depth_table();
+    if (!by_depth.empty()) std::cout << scenario.scenario << ": " << by_depth;
+  }
   return 0;
 }
 

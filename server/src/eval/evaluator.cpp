@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <initializer_list>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "core/check.h"
@@ -54,7 +55,10 @@ void add_match(JointAccuracy& accuracy, const core::KeypointEstimate& estimate, 
   accuracy.pixel_error.add(error_px);
   if (height_px > 0) accuracy.normalised_error.add(error_px / height_px);
   if (error_px > kOutlierPx) ++accuracy.over_20px;
-  if (placed.depth != core::DepthSource::kNone) accuracy.position_error.add(position_distance_mm(placed, truth));
+  if (placed.depth == core::DepthSource::kNone) return;
+  const double error_mm = position_distance_mm(placed, truth);
+  accuracy.position_error.add(error_mm);
+  accuracy.position_error_by_depth[depth_band_m(truth.position_m.z)].add(error_mm);
 }
 
 bool inside(const cv::Point2d& pixel, cv::Size size) {
@@ -157,6 +161,11 @@ nlohmann::json accuracy_json(const JointAccuracy& a) {
   }
   j["mean_norm"] = a.normalised_error.count() > 0 ? nlohmann::json(a.normalised_error.mean()) : none;
   j["mean_mm"] = a.position_error.count() > 0 ? nlohmann::json(a.position_error.mean()) : none;
+  nlohmann::json by_depth = nlohmann::json::object();
+  for (const auto& [band, stats] : a.position_error_by_depth) {
+    by_depth[std::to_string(band)] = {{"mean_mm", stats.mean()}, {"frames", stats.count()}};
+  }
+  j["mean_mm_by_depth"] = std::move(by_depth);
   return j;
 }
 
@@ -191,6 +200,8 @@ bool truth_continuous(const std::map<std::int64_t, const capture::GroundTruthRow
 
 }  // namespace
 
+int depth_band_m(double depth_m) { return static_cast<int>(std::floor(depth_m + 0.5)); }
+
 void ErrorStats::add(double value) {
   if (count_ == 0) {
     min_ = max_ = value;
@@ -216,6 +227,7 @@ void JointAccuracy::merge(const JointAccuracy& other) {
   pixel_error.merge(other.pixel_error);
   normalised_error.merge(other.normalised_error);
   position_error.merge(other.position_error);
+  for (const auto& [band, stats] : other.position_error_by_depth) position_error_by_depth[band].merge(stats);
   visible += other.visible;
   detected += other.detected;
   over_20px += other.over_20px;
@@ -418,6 +430,49 @@ nlohmann::json EvaluationReport::to_json() const {
             {"filtered_frames", speed_filtered_error_mps.count()}}}};
 }
 
+std::string EvaluationReport::depth_table() const {
+  std::vector<std::pair<std::string, const JointAccuracy*>> rows;
+  const auto add_row = [&rows](const char* label, const std::map<std::string, JointAccuracy>& from, const char* name) {
+    if (const auto found = from.find(name); found != from.end()) rows.emplace_back(label, &found->second);
+  };
+  add_row("head", joints, "head");
+  add_row("neck", joints, "neck");
+  add_row("waist", joints, "waist");
+  add_row("Hips *", any_side, "hip_any");
+  add_row("Feet *", any_side, "foot_any");
+  std::set<int> bands;
+  for (const auto& [label, accuracy] : rows) {
+    for (const auto& [band, stats] : accuracy->position_error_by_depth) bands.insert(band);
+  }
+  if (bands.empty()) return "";
+  std::ostringstream out;
+  char cell[64];
+  out << "3D error by the joint's true distance from the camera (mean mm, frames in brackets):\n";
+  std::snprintf(cell, sizeof cell, "%-16s", "Significant point");
+  out << cell;
+  for (const int band : bands) {
+    std::snprintf(cell, sizeof cell, " %12s", (std::to_string(band) + " m").c_str());
+    out << cell;
+  }
+  out << "\n";
+  for (const auto& [label, accuracy] : rows) {
+    std::snprintf(cell, sizeof cell, "%-16s", label.c_str());
+    out << cell;
+    for (const int band : bands) {
+      const auto found = accuracy->position_error_by_depth.find(band);
+      if (found == accuracy->position_error_by_depth.end()) {
+        std::snprintf(cell, sizeof cell, " %12s", "-");
+      } else {
+        std::snprintf(cell, sizeof cell, " %5.0f (%4lld)", found->second.mean(),
+                      static_cast<long long>(found->second.count()));
+      }
+      out << cell;
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
 std::string EvaluationReport::to_table() const {
   std::ostringstream out;
   char line[200];
@@ -458,6 +513,7 @@ std::string EvaluationReport::to_table() const {
   }
   out << "(pixel errors in the rectified left image; * ignoring whether left and right are told apart; % height: "
          "error over the person's height in the image)\n";
+  out << depth_table();
   std::snprintf(line, sizeof line,
                 "frames %lld, with a person %lld; left/right feet swapped in %.1f %% of %lld frames; a joint more "
                 "than 20 px off in %.1f %% of frames; speed error %.3f m/s (filtered %.3f m/s)\n",

@@ -1,7 +1,8 @@
 // Accuracy of the pipeline against a recording's ground truth (`stereomocap evaluate`), in the layout of the
 // report's Table 4.1: per joint the mean, min, max and standard deviation of the pixel error, the error as a
-// fraction of the person's height in the image, the mean 3D error in millimetres, the detection rate where the
-// joint is visible, and the frames where it was emitted more than 20 px off; the rows that ignore left/right for
+// fraction of the person's height in the image, the mean 3D error in millimetres (also by the joint's true distance
+// from the camera, in bands a metre wide: stereo's depth error grows with the square of it), the detection rate where
+// the joint is visible, and the frames where it was emitted more than 20 px off; the rows that ignore left/right for
 // hips and feet (the report's "Hip 1*, Hip 2*, Foot 1*, Foot 2*"); the left/right swap rate of the feet; and the
 // error of the centre-of-mass speed against the ground-truth waist speed over the same window. Reports of
 // several recordings merge (pooled statistics), so one table per scenario can be made from several seeds.
@@ -28,6 +29,9 @@ inline constexpr double kOutlierPx = 20.0;  // an emitted joint farther than thi
 // the person's height in the image is the head-to-feet distance over this fraction.
 inline constexpr double kHeadToFeetFraction = 0.9;
 
+// The key of position_error_by_depth for a true depth: the nearest whole metre (2.5 m goes to 3).
+int depth_band_m(double depth_m);
+
 class ErrorStats {
  public:
   void add(double value);
@@ -50,9 +54,11 @@ struct JointAccuracy {
   ErrorStats pixel_error;       // px, over frames where the joint is inside the image and was emitted
   ErrorStats normalised_error;  // the same errors divided by the person's height in the image (px / px)
   ErrorStats position_error;    // mm, same frames when the emitted joint has depth
-  std::int64_t visible = 0;     // frames where the ground truth marks it visible
-  std::int64_t detected = 0;    // of those, frames where the pipeline emitted it
-  std::int64_t over_20px = 0;   // emitted with an error above kOutlierPx
+  // The same 3D errors by the true joint's depth (z), keyed by the metre it rounds to: 3 holds 2.5 to 3.5 m.
+  std::map<int, ErrorStats> position_error_by_depth;
+  std::int64_t visible = 0;    // frames where the ground truth marks it visible
+  std::int64_t detected = 0;   // of those, frames where the pipeline emitted it
+  std::int64_t over_20px = 0;  // emitted with an error above kOutlierPx
   double detection_rate() const { return visible > 0 ? static_cast<double>(detected) / visible : 0.0; }
   // Of the frames where the error was measured, the fraction above kOutlierPx.
   double over_20px_rate() const {
@@ -96,6 +102,8 @@ struct EvaluationReport {
   void merge(const EvaluationReport& other);
   nlohmann::json to_json() const;
   std::string to_table() const;
+  // The trunk's and the feet's 3D error by distance band (part of to_table); empty when nothing had depth.
+  std::string depth_table() const;
 };
 
 // One row per report: mean pixel errors of every joint group, swap rate, lowest detection rate of the joints of

@@ -178,6 +178,69 @@ TEST(Score, SpeedIsNotScoredAcrossATeleportInTheTruth) {
   EXPECT_NEAR(report.speed_error_mps.mean(), 0.0, 1e-9);
 }
 
+// The frame of result_frame with the person (truth and emitted joints) moved by depth_m along the depth, and the
+// emitted head error_m beside its truth.
+core::FrameResult result_at_depth(std::int64_t frame, double depth_m, double head_error_m) {
+  core::FrameResult r = result_frame(frame, 0.0, false);
+  for (core::KeypointEstimate& joint : r.people[0].skeleton.points) joint.position_m.z += depth_m;
+  r.people[0].skeleton[Keypoint::kHead].position_m = {head_error_m, 0.0, 3.5 + depth_m};
+  return r;
+}
+
+capture::GroundTruthRow truth_at_depth(std::int64_t frame, double depth_m) {
+  capture::GroundTruthRow row = truth_row(frame);
+  for (capture::GroundTruthJoint& j : row.joints) j.position_m.z += depth_m;
+  return row;
+}
+
+TEST(DepthBand, RoundsToTheNearestMetre) {
+  EXPECT_EQ(depth_band_m(2.5), 3);
+  EXPECT_EQ(depth_band_m(3.49), 3);
+  EXPECT_EQ(depth_band_m(3.5), 4);
+  EXPECT_EQ(depth_band_m(5.9), 6);
+}
+
+TEST(Score, The3dErrorIsAlsoKeptByTheJointsTrueDepth) {
+  // 3.4 m and 3.2 m fall in the 3 m band, 4.6 m in the 5 m band; the head is 30, 50 and 90 mm off.
+  const std::vector<core::FrameResult> results = {result_at_depth(0, -0.1, 0.03), result_at_depth(1, -0.3, 0.05),
+                                                  result_at_depth(2, 1.1, 0.09)};
+  const std::vector<capture::GroundTruthRow> truth = {truth_at_depth(0, -0.1), truth_at_depth(1, -0.3),
+                                                      truth_at_depth(2, 1.1)};
+  EvaluationReport report = score(results, truth, kImage, 5);
+  const std::map<int, ErrorStats>& head = report.joints.at("head").position_error_by_depth;
+  ASSERT_EQ(head.size(), 2u);
+  EXPECT_EQ(head.at(3).count(), 2);
+  EXPECT_NEAR(head.at(3).mean(), 40.0, 1e-9);
+  EXPECT_NEAR(head.at(5).mean(), 90.0, 1e-9);
+  EXPECT_NEAR(report.joints.at("head").position_error.mean(), 170.0 / 3.0, 1e-9);  // the bands add up to it
+
+  const nlohmann::json j = report.to_json()["joints"]["head"]["mean_mm_by_depth"];
+  EXPECT_NEAR(j["3"]["mean_mm"].get<double>(), 40.0, 1e-9);
+  EXPECT_EQ(j["3"]["frames"].get<int>(), 2);
+  EXPECT_NEAR(j["5"]["mean_mm"].get<double>(), 90.0, 1e-9);
+  EXPECT_FALSE(j.contains("4"));
+  EXPECT_TRUE(report.to_json()["joints"]["neck"]["mean_mm_by_depth"].empty());  // never emitted
+
+  const std::string table = report.to_table();
+  EXPECT_THAT(table, HasSubstr("3D error by the joint's true distance"));
+  EXPECT_THAT(table, HasSubstr("head                40 (   2)    90 (   1)"));
+
+  // Pooling another recording merges band by band.
+  report.merge(score({result_at_depth(0, 0.6, 0.07)}, {truth_at_depth(0, 0.6)}, kImage, 5));
+  const std::map<int, ErrorStats>& pooled = report.joints.at("head").position_error_by_depth;
+  EXPECT_EQ(pooled.size(), 3u);
+  EXPECT_NEAR(pooled.at(4).mean(), 70.0, 1e-9);
+  EXPECT_EQ(pooled.at(3).count(), 2);
+}
+
+TEST(EvaluationReport, TableWithoutDepthsHasNoDistanceBlock) {
+  core::FrameResult frame = result_frame(0, 4.0, false);
+  for (core::KeypointEstimate& joint : frame.people[0].skeleton.points) joint.depth = core::DepthSource::kNone;
+  const EvaluationReport report = score({frame}, {truth_row(0)}, kImage, 5);
+  EXPECT_EQ(report.depth_table(), "");
+  EXPECT_THAT(report.to_table(), ::testing::Not(HasSubstr("true distance")));
+}
+
 TEST(EvaluationReport, MergePoolsFramesAndKeepsACommonScenario) {
   EvaluationReport a = score({result_frame(0, 4.0, false)}, {truth_row(0)}, kImage, 5);
   EvaluationReport b = score({result_frame(0, 8.0, true)}, {truth_row(0)}, kImage, 5);
