@@ -57,8 +57,9 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       {"walk-toward", {2.9, 2.7, 2.8, 3.7, 8.1, 8.0, 6.0, 5.0, 10.0, 82.0, 326.0, 0.09, 0.95, 0.11, 0.07}},
       // walk-away (on 2026-12-22) head: issue 6 target 2.9; measured 3.90; neck: issue 6 target 2.7; measured 2.86;
       // mm_core: issue 6 target 60.0; measured 88.6; mm_feet: issue 6 target 90.0; measured 237.3; swap: issue 6 target
-      // 0.03; measured 0.076; outliers: issue 6 target 0.01; measured 0.130.
-      {"walk-away", {4.5, 3.3, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 101.0, 269.0, 0.13, 0.95, 0.2, 0.05}},
+      // 0.03; measured 0.076; outliers: issue 6 target 0.01; measured 0.130. (mm_core 79.8 on 2026-12-24, the head's
+      // lost top found: was 88.6.)
+      {"walk-away", {4.5, 3.3, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 88.0, 269.0, 0.13, 0.95, 0.2, 0.05}},
       // walk-diagonal (on 2026-12-22) mm_core: issue 6 target 60.0; measured 77.2; mm_feet: issue 6 target 90.0;
       // measured 178.3; swap: issue 6 target 0.03; measured 0.102; outliers: issue 6 target 0.01; measured 0.048.
       {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 88.0, 202.0, 0.16, 0.95, 0.11, 0.05}},

@@ -58,6 +58,7 @@ void visit_fields(pose::PoseOptions& o, Visitor&& field) {
   field("neck_ratio", o.neck_ratio);
   field("head_offset_ratio", o.head_offset_ratio);
   field("crown_edge_inset_px", o.crown_edge_inset_px);
+  field("lost_crown_share", o.lost_crown_share);
   field("head_blob_weight", o.head_blob_weight);
   field("min_elongation", o.min_elongation);
   field("min_leg_ratio", o.min_leg_ratio);

@@ -34,6 +34,9 @@ constexpr double kCrownWindowRatio = 0.12;    // half width (body heights) aroun
 constexpr double kCrownBandRatio = 0.02;      // the crown's edge is measured this far (body heights) either side
 constexpr double kMinCrownStep = 6.0;         // grey levels: a weaker step is texture, not the head's outline
 constexpr double kCrownAboveTopRatio = 0.04;  // a crown this far (body heights) above the head march's end wins
+// A head's lost top (PoseOptions::lost_crown_share) is searched up to this far above the crown (body heights).
+constexpr double kMaxLostCrownRatio = 0.15;
+constexpr int kMinBackgroundSamples = 10;
 constexpr double kMaxLeanRad = 25.0 * CV_PI / 180.0;  // an axis farther from vertical is pulled by the arms
 constexpr double kConfidenceDirect = 1.0, kConfidenceRoi = 0.8, kConfidenceBody = 0.5, kConfidenceNoDepth = 0.25;
 
@@ -48,6 +51,9 @@ struct Body {
   cv::Point2d com;    // where the head, feet and limb searches start
   cv::Point2d waist;  // the reported waist; the hips lie on its row
   cv::Point2d crown;  // the top of the head: the highest row near the centroid's column, its pixels' middle
+  // The crown raised over the head's top rows the mask lost (lost_crown_rows): where the head is searched from. The
+  // waist keeps the crown, which waist_height_ratio was measured from.
+  cv::Point2d head_top;
   const cv::Mat* image = nullptr;  // the rectified left image (grey), when the caller has it
   core::PrincipalAxis axis;
   AxisExtent extent;
@@ -74,6 +80,30 @@ cv::Point2d crown_point(const cv::Mat& mask, const cv::Rect& bbox, double centre
     if (count > 0) return {sum_x / count, static_cast<double>(y)};
   }
   return {centre_x, static_cast<double>(bbox.y)};
+}
+
+// How many rows above the crown belong to the head although the mask lost them (PoseOptions::lost_crown_share):
+// counted up from the crown while the median disparity of the crown's columns stays above the background's (the
+// median outside the mask around the head) by min_share of the gap to the person's.
+int lost_crown_rows(const stereo::DepthLookup& depth, const cv::Point2d& crown, double height_px,
+                    double person_disparity_px, double min_share) {
+  const int max_rows = static_cast<int>(std::lround(kMaxLostCrownRatio * height_px));
+  if (min_share <= 0 || max_rows <= 0 || !(person_disparity_px > 0)) return 0;
+  const int half_width_px = std::max(1, static_cast<int>(std::lround(kCrownBandRatio * height_px)));
+  const int around_px = static_cast<int>(std::lround(kCrownWindowRatio * height_px));
+  const int u = static_cast<int>(std::lround(crown.x)), v = static_cast<int>(std::lround(crown.y));
+  const cv::Rect above_head(u - around_px, v - 2 * max_rows, 2 * around_px + 1, 2 * max_rows);
+  const std::optional<double> background = depth.median_outside_mask(above_head, kMinBackgroundSamples);
+  if (!background || person_disparity_px <= *background) return 0;
+  const double threshold_px = *background + min_share * (person_disparity_px - *background);
+  int rows = 0;
+  for (int r = 1; r <= max_rows; ++r) {
+    const cv::Rect row(u - half_width_px, v - r, 2 * half_width_px + 1, 1);
+    const std::optional<double> disparity_px = depth.median_outside_mask(row, half_width_px + 1);
+    if (!disparity_px || *disparity_px < threshold_px) break;
+    rows = r;
+  }
+  return rows;
 }
 
 // The upward unit vector of an axis angle, when it lies within kMaxLeanRad of the image vertical.
@@ -168,7 +198,7 @@ std::optional<cv::Point2d> find_head(const Body& body, const PoseOptions& option
   // longer drops a head the crown finds (walk-toward's detection 94.5 -> 96.3 % on seeds 201-203).
   if (!top) return std::nullopt;
   const cv::Point2d start = on_image_edge(
-      body, options, top->y - body.crown.y > kCrownAboveTopRatio * body.height_px ? body.crown : *top, -up);
+      body, options, top->y - body.head_top.y > kCrownAboveTopRatio * body.height_px ? body.head_top : *top, -up);
   if (body.com.y - start.y < kMinHeadRiseRatio * body.height_px) return std::nullopt;
   // Report: "a pre-specified value subtracted"; proportional to the body height, so right at any distance.
   const cv::Point2d offset = start - up * (options.head_offset_ratio * body.height_px);
@@ -437,7 +467,7 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   const bool feet_restored = !person.feet_mask.empty() && person.feet_mask.size() == person.mask.size();
   const cv::Mat& feet_mask = feet_restored ? person.feet_mask : person.mask;
   const cv::Rect feet_bbox = feet_restored ? person.feet_bbox & cv::Rect(0, 0, feet_mask.cols, feet_mask.rows) : bbox;
-  Body body{person.mask, feet_mask, feet_bbox, body_regions(person.mask, bbox), {}, {}, {}, nullptr, {}, {}, 0};
+  Body body{person.mask, feet_mask, feet_bbox, body_regions(person.mask, bbox), {}, {}, {}, {}, nullptr, {}, {}, 0};
   if (left_gray != nullptr && left_gray->size() == person.mask.size() && left_gray->type() == CV_8UC1) {
     body.image = left_gray;
   }
@@ -479,6 +509,9 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
       body.com += body_up({&lower, &body.axis}, options_.min_elongation) * (offset_ratio * body.height_px);
       body.waist = body.com;
       body.crown = crown_point(person.mask, bbox, body.regions.whole.centroid.x, kCrownWindowRatio * body.height_px);
+      body.head_top = body.crown;
+      body.head_top.y -=
+          lost_crown_rows(depth, body.crown, body.height_px, person.disparity_px, options_.lost_crown_share);
       if (options_.waist_height_ratio > 0) {
         // The centroid's height depends on the view (spread legs pull it down from the side) and on how much of
         // a far walker's lower legs the floor removal took; the crown and the restored soles do not.

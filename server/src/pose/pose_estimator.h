@@ -35,6 +35,12 @@ struct PoseOptions {
   // window's half width and a little more: stereo fattening runs past the head into a plain or striped
   // background); 0 keeps the mask's top.
   int crown_edge_inset_px = 7;
+  // Far away a dark, plain head top gets a disparity between the background's and the person's (the SAD window
+  // mixes them), below the person's band, and the mask stops short of the head: 10 rows of a walker 5.7 m away on
+  // walk-diagonal. The head is searched from above the rows over the crown whose disparity stays above the
+  // background's by this share of the gap to the person's (pose_estimator.cpp, lost_crown_rows); 0: from the
+  // mask's top.
+  double lost_crown_share = 0.3;
   // Weight of the centroid of the silhouette's top blob (two head offsets high) against the top minus the
   // offset: the blob follows the head where the principal axis leaves it at its side.
   double head_blob_weight = 0.5;

@@ -10,6 +10,7 @@ std::vector<std::string> PoseOptions::validate() const {
   v.in_range("neck_ratio", neck_ratio, 0.3, 1.0);
   v.in_range("head_offset_ratio", head_offset_ratio, 0.0, 0.2);
   v.in_range("crown_edge_inset_px", crown_edge_inset_px, 0, 20);
+  v.in_range("lost_crown_share", lost_crown_share, 0.0, 1.0);
   v.in_range("min_elongation", min_elongation, 1.0, 10.0);
   v.in_range("min_leg_ratio", min_leg_ratio, 0.0, 0.6);
   v.in_range("head_blob_weight", head_blob_weight, 0.0, 1.0);

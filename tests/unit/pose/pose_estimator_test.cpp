@@ -151,6 +151,33 @@ TEST_F(PoseFixture, HeadIsFoundFromTheCrownBesideAFattenedShoulder) {
   EXPECT_NEAR(s[Keypoint::kHead].pixel.y, figure.head_centre.y, 2.5);
 }
 
+TEST_F(PoseFixture, HeadIsFoundAboveTheTopRowsTheMaskLost) {
+  // Far away a dark, plain head top gets a disparity between the background's and the person's, below the band:
+  // the mask stops short of the head (drawn rows 38..62), but the disparity above it still rises over the
+  // background's (the back wall's, 9 m away).
+  const test::StickFigure figure;
+  const cv::Mat whole = test::draw_stick_figure(figure);
+  constexpr double kBackgroundPx = 3.3;
+  const auto head_y = [&](int lost_rows, double lost_disparity_px, double lost_crown_share) {
+    cv::Mat cut = whole.clone();
+    cut.rowRange(0, figure.top() + lost_rows).setTo(0);
+    disparity_ = test::constant_disparity(geometry_.image_size, kBackgroundPx);
+    disparity_.setTo(test::to_fixed(kPersonPx), whole);
+    cv::Mat lost_rows_of_head = cv::Mat::zeros(whole.size(), CV_8UC1);
+    whole.rowRange(0, figure.top() + lost_rows).copyTo(lost_rows_of_head.rowRange(0, figure.top() + lost_rows));
+    disparity_.setTo(test::to_fixed(lost_disparity_px), lost_rows_of_head);
+    PoseOptions options;
+    options.lost_crown_share = lost_crown_share;
+    const core::Skeleton s = estimate(cut, options);
+    EXPECT_GE(s.model_level, 3);
+    return s[Keypoint::kHead].pixel.y;
+  };
+  EXPECT_NEAR(head_y(8, 6.0, 0.3), figure.head_centre.y, 2.5);
+  EXPECT_GT(head_y(8, 6.0, 0.0), figure.head_centre.y + 4.0);  // from the mask's top: too low
+  // Rows at the background's disparity above the mask are background: the head stays under the mask's top.
+  EXPECT_GT(head_y(8, kBackgroundPx, 0.3), figure.head_centre.y + 4.0);
+}
+
 TEST_F(PoseFixture, WaistIsTheCentreOfMass) {
   // The report's waist (eq. 3.1, 3.2) when the offset toward the hips and the stature's ratio are off.
   const cv::Mat mask = test::draw_stick_figure();
