@@ -155,6 +155,16 @@ TEST_F(ShortWalk, EvaluateTableFollowsTable4_1) {
   }
 }
 
+TEST_F(ShortWalk, EvaluateWithoutGroundTruthRowsExitsTwoNamingTheFile) {
+  const std::filesystem::path copy = folder_->path() / "no_truth";
+  std::filesystem::copy(recording(), copy, std::filesystem::copy_options::recursive);
+  const std::string header = lines_of(read_file(copy / "groundtruth.csv")).front();
+  std::ofstream(copy / "groundtruth.csv", std::ios::trunc) << header << "\n";
+  const CommandResult result = run_stereomocap({"evaluate", copy.string()});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_THAT(result.err, HasSubstr("groundtruth.csv: no ground-truth rows"));
+}
+
 TEST_F(ShortWalk, ForcedModelLevelIsRespected) {
   const std::filesystem::path csv = folder_->path() / "level2.csv";
   const CommandResult result =

@@ -286,8 +286,14 @@ EvaluationReport score(const std::vector<core::FrameResult>& results, const std:
   for (const capture::GroundTruthRow& row : truth) {
     if (row.person == 0) truth_by_frame[row.frame] = &row;
   }
+  // Every row exists, scored or not: the tables list them even for a recording without a person.
   for (int i = 0; i < core::kJointCount; ++i)
     report.joints[std::string(core::kKeypointNames[static_cast<std::size_t>(i)])];
+  for (const Pair& pair : kPairs) {
+    report.joints[pair.first_name];
+    report.joints[pair.second_name];
+    report.any_side[pair.any_name];
+  }
   for (const core::FrameResult& result : results) {
     const auto found = truth_by_frame.find(result.index);
     if (found == truth_by_frame.end()) continue;
@@ -329,8 +335,9 @@ EvaluationReport score(const std::vector<core::FrameResult>& results, const std:
 }
 
 EvaluationReport evaluate_recording(const std::filesystem::path& recording, const pipeline::Config& config) {
-  const std::vector<capture::GroundTruthRow> truth =
-      capture::load_groundtruth(capture::RecordingPaths{recording}.groundtruth());
+  const std::filesystem::path truth_file = capture::RecordingPaths{recording}.groundtruth();
+  const std::vector<capture::GroundTruthRow> truth = capture::load_groundtruth(truth_file);
+  if (truth.empty()) throw core::InputError(truth_file.string() + ": no ground-truth rows, nothing to compare with");
   std::vector<core::FrameResult> results;
   pipeline::process_recording(
       recording, config, {},

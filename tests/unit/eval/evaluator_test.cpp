@@ -233,6 +233,13 @@ TEST(Score, The3dErrorIsAlsoKeptByTheJointsTrueDepth) {
   EXPECT_EQ(pooled.at(3).count(), 2);
 }
 
+TEST(EvaluationReport, AReportWithoutFramesStillPrintsItsTables) {
+  const EvaluationReport report = score({}, {}, kImage, 5);
+  EXPECT_THAT(report.to_table(), HasSubstr("frames 0, with a person 0"));
+  EXPECT_THAT(summary_table({report}), HasSubstr("swap%"));
+  EXPECT_TRUE(report.to_json()["joints"]["foot_any"]["mean_px"].is_null());
+}
+
 TEST(EvaluationReport, TableWithoutDepthsHasNoDistanceBlock) {
   core::FrameResult frame = result_frame(0, 4.0, false);
   for (core::KeypointEstimate& joint : frame.people[0].skeleton.points) joint.depth = core::DepthSource::kNone;
