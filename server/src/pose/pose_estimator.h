@@ -121,7 +121,10 @@ struct PoseOptions {
   // proportion to how much of the person's front the camera sees (pose/joint_depth.h, facing_fraction): from the
   // side the swinging arms cover the torso and the slope is noise; from the back the shoulder blades stand out
   // over the hollow of the lower back, and the slope put the head 42 mm too near walking away (seeds 201-203).
-  double max_trunk_tilt_deg = 20.0;
+  // 12 degrees: a walker leans forward 2-4 degrees and the camera looks down by 2; beyond that the halves' slope is
+  // their stereo noise (at 20 a standing person's largest trunk 3D error was 45 mm against 40 on seeds 201-203, 55
+  // against 52 on 301-308/101/102). A sprinter leans 15-20 degrees: raise it for running.
+  double max_trunk_tilt_deg = 12.0;
   // A foot point (ankle-toe midpoint) lies ahead of its shin by this fraction of the height: its depth moves by
   // the heading's depth part (a person without a heading is taken to face the camera).
   double foot_forward_ratio = 0.076;

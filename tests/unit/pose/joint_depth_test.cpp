@@ -157,6 +157,18 @@ TEST_F(JointDepthTest, ATiltedTorsoSlopesTheTrunkJoints) {
   EXPECT_DOUBLE_EQ(JointDepth(options_, lookup, away).depth_slope_m_per_px(), 0.0);
 }
 
+TEST_F(JointDepthTest, ATrunkSlopeBeyondAWalkersLeanIsClampedTo12Degrees) {
+  // The halves' disparities say 25 degrees: a walker leans 2-4 degrees and the camera looks down by 2, so the
+  // rest is the halves' stereo noise (a standing person's trunk 45 -> 40 mm in 3D on seeds 201-203 at 12, not 20).
+  disparity16_(cv::Rect(153, 60, 15, 30)).setTo(to_fixed(9.0));
+  const stereo::DepthLookup lookup(disparity16_, geometry_, stereo_options_, mask_);
+  const JointDepth depth(options_, lookup, trunk_);
+  const double centre_m =
+      geometry_.depth_at_disparity(*lookup.band_disparity(*trunk_.neck, trunk_.waist, options_.torso_inner_fraction));
+  const double tilt_deg = std::atan(depth.depth_slope_m_per_px() * geometry_.focal_px / centre_m) * 180.0 / CV_PI;
+  EXPECT_NEAR(tilt_deg, 12.0, 1e-6);
+}
+
 // The head sits ahead of the neck the way the person faces, and the torso's slope is not carried up beyond the
 // neck to it: extrapolated over the head's rows the slope was noise.
 TEST_F(JointDepthTest, TheHeadSitsAheadOfTheNeckTheWayThePersonFaces) {
