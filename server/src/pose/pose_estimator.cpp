@@ -36,7 +36,7 @@ constexpr double kMinCrownStep = 6.0;         // grey levels: a weaker step is t
 constexpr double kCrownAboveTopRatio = 0.04;  // a crown this far (body heights) above the head march's end wins
 // A head's lost top (PoseOptions::lost_crown_share) is searched up to this far above the crown (body heights).
 constexpr double kMaxLostCrownRatio = 0.15;
-constexpr int kMinBackgroundSamples = 10;
+constexpr int kMinBackgroundSamples = 10;             // disparities outside the mask above the head: fewer say nothing
 constexpr double kMaxLeanRad = 25.0 * CV_PI / 180.0;  // an axis farther from vertical is pulled by the arms
 constexpr double kConfidenceDirect = 1.0, kConfidenceRoi = 0.8, kConfidenceBody = 0.5, kConfidenceNoDepth = 0.25;
 
