@@ -60,6 +60,17 @@ double mahalanobis_d2(const Innovation& i) {
   return d2.at<double>(0);
 }
 
+// cv::KalmanFilter::correct's covariance update P - K H P drifts from symmetry by rounding, and each fading step
+// (follow_manoeuvre) multiplies that drift: after enough of them P was no longer positive definite and a track ran
+// off (a filtered head 25 m away). The Joseph form (I - K H) P (I - K H)' + K R K', made exactly symmetric, keeps
+// it a covariance.
+void correct_stably(cv::KalmanFilter& f, const cv::Point3d& position_m) {
+  f.correct(as_measurement(position_m));
+  const cv::Mat i_kh = cv::Mat::eye(kState, kState, CV_64F) - f.gain * f.measurementMatrix;
+  const cv::Mat joseph = i_kh * f.errorCovPre * i_kh.t() + f.gain * f.measurementNoiseCov * f.gain.t();
+  f.errorCovPost = 0.5 * (joseph + joseph.t());
+}
+
 }  // namespace
 
 std::vector<std::string> TrackingOptions::validate() const {
@@ -152,7 +163,7 @@ void JointTracker::update_joint(Track& track, core::KeypointEstimate& joint, boo
     const double gate2 = options_.gate_sigmas * options_.gate_sigmas;
     joint.innovation = std::sqrt(d2 / gate2);
     if (d2 <= gate2 || !gated) {
-      track.filter.correct(as_measurement(joint.position_m));
+      correct_stably(track.filter, joint.position_m);
       track.rejections = 0;
       track.coasted = 0;
       joint.position_m = position_of(track.filter.statePost);

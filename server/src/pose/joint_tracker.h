@@ -11,7 +11,8 @@
 // innovation itself (over the gate) is kept in the joint for the frame's quality (pose/frame_quality.h). Measurement
 // noise is anisotropic: stereo depth (z) is far noisier than the image-plane coordinates. The gated joints fade
 // their memory in a manoeuvre (the innovations keep falling on one side: the predicted covariance is scaled up
-// while they do), and a left/right pair whose labels the side keeper swapped swaps its tracks.
+// while they do), and a left/right pair whose labels the side keeper swapped swaps its tracks. The covariance is
+// corrected in Joseph form, which fading cannot drive indefinite.
 // Thread-safety: not thread-safe (keeps the tracks).
 #pragma once
 

@@ -145,6 +145,30 @@ TEST(JointTracker, SmoothsMeasurementNoiseWithoutTakingItForAManoeuvre) {
   EXPECT_LT(filtered_error, 0.6 * raw_error);
 }
 
+// A long walk that keeps fading the covariance (a weave the constant-velocity model lags behind, and noisy depth):
+// each fading step multiplies the rounding error of the textbook update P - K H P, and after a few hundred frames
+// the covariance was no longer positive definite (seen on tour seed 203 with accel_noise_body_mps2 1 and
+// manoeuvre_fading 5: a filtered head 25 m away). The update keeps it symmetric and positive definite.
+TEST(JointTracker, StaysOnTheMeasurementsThroughLongFadingMemory) {
+  const stereo::RectifiedGeometry g = test::make_geometry();
+  TrackingOptions options;
+  options.accel_noise_body_mps2 = 1.0;
+  options.manoeuvre_fading = 5.0;
+  options.manoeuvre_drift = 0.0;  // every frame a manoeuvre
+  JointTracker tracker(options, g);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  double worst_m = 0;
+  for (int frame = 0; frame < 900; ++frame) {
+    const double t = frame * kFrameS;
+    const cv::Point3d truth(-1.0 + 0.6 * std::sin(0.8 * t), 0.1, 4.5 + 0.8 * std::sin(1.3 * t));
+    core::Skeleton s = measured_waist(truth + cv::Point3d(noise(rng), noise(rng), 2 * noise(rng)), g);
+    tracker.update(s, t);
+    worst_m = std::max(worst_m, cv::norm(s[Keypoint::kWaist].position_m - truth));
+  }
+  EXPECT_LT(worst_m, 0.5);
+}
+
 core::Skeleton measured_hips(const cv::Point3d& left, const cv::Point3d& right, const stereo::RectifiedGeometry& g) {
   core::Skeleton s = measured_waist(0.5 * (left + right), g);
   set_measured(s[Keypoint::kHipLeft], left, g);
