@@ -29,7 +29,11 @@ namespace smc::pose {
 
 struct TrackingOptions {
   bool enabled = true;
-  double accel_noise_body_mps2 = 3.0;   // white acceleration noise of head, neck, waist, hips, shoulders
+  // White acceleration noise of head, neck, waist, hips and shoulders. A walker's trunk bobs and surges by 1-4 m/s^2
+  // each step, but stereo's depth noise at 5-6 m is larger than that motion: at 0.7 the filter averages over about
+  // a step (largest trunk 3D error pooled 51.2 -> 49.3 mm on seeds 201-203, with manoeuvre_fading 4 and
+  // manoeuvre_drift 0.9; 3.0 before), and the fading memory catches the turns.
+  double accel_noise_body_mps2 = 0.7;
   double accel_noise_limb_mps2 = 25.0;  // of knees, feet and hands (a swinging foot reaches 4 m/s in 0.1 s)
   // Standard deviation of a joint's x and y measurement: the finders' image-plane errors on the synthetic seeds
   // are 3-7 px at 3.5-4 m, 45-110 mm (at 0.02 m the filter followed every frame's jitter: head 3.95 px on seeds
@@ -44,8 +48,8 @@ struct TrackingOptions {
   bool gate_limbs = false;
   double max_gap_s = 0.5;         // a longer gap between frames restarts every track
   double drift_smoothing = 0.3;   // weight of the newest frame in a track's mean normalised innovation
-  double manoeuvre_drift = 1.0;   // a mean normalised innovation this long is a manoeuvre (a turn, a start)
-  double manoeuvre_fading = 2.0;  // the predicted covariance is scaled by this in a manoeuvre
+  double manoeuvre_drift = 0.9;   // a mean normalised innovation this long is a manoeuvre (a turn, a start)
+  double manoeuvre_fading = 4.0;  // the predicted covariance is scaled by this in a manoeuvre
 
   std::vector<std::string> validate() const;
 };

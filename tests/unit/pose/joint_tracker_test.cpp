@@ -169,6 +169,25 @@ TEST(JointTracker, StaysOnTheMeasurementsThroughLongFadingMemory) {
   EXPECT_LT(worst_m, 0.5);
 }
 
+// Stereo's depth noise 5-6 m away (0.1 m) is larger than a walker's trunk moves from step to step: the default
+// filter averages it over several frames instead of following it.
+TEST(JointTracker, AveragesFarDepthNoiseOverSeveralFrames) {
+  const stereo::RectifiedGeometry g = test::make_geometry();
+  JointTracker tracker(TrackingOptions{}, g);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> depth_noise(0.0, 0.1);
+  double filtered_error = 0, raw_error = 0;
+  for (int frame = 0; frame < 150; ++frame) {
+    const cv::Point3d truth = walk(frame * kFrameS) + cv::Point3d(0, 0, 1.5);
+    core::Skeleton s = measured_waist(truth + cv::Point3d(0, 0, depth_noise(rng)), g);
+    tracker.update(s, frame * kFrameS);
+    if (frame < 30) continue;
+    raw_error += std::abs(s[Keypoint::kWaist].measured_m.z - truth.z);
+    filtered_error += std::abs(s[Keypoint::kWaist].position_m.z - truth.z);
+  }
+  EXPECT_LT(filtered_error, 0.35 * raw_error);  // 0.39 at accel_noise_body_mps2 3
+}
+
 core::Skeleton measured_hips(const cv::Point3d& left, const cv::Point3d& right, const stereo::RectifiedGeometry& g) {
   core::Skeleton s = measured_waist(0.5 * (left + right), g);
   set_measured(s[Keypoint::kHipLeft], left, g);
