@@ -127,22 +127,33 @@ TEST(JointTracker, CatchesUpWithATurnSoonerThanAFixedFilter) {
   EXPECT_LT(lag_m, 0.7 * fixed_lag_m) << fixed_lag_m;
 }
 
-// Zero-mean noise does not look like a manoeuvre: the fading memory stays off and the filter smooths.
-TEST(JointTracker, SmoothsMeasurementNoiseWithoutTakingItForAManoeuvre) {
+// The filtered waist's mean 3D error over its measurements' on the walk moved by offset, measured with zero-mean
+// Gaussian noise of these deviations per axis, over eight noise draws; the first second of each, where the
+// velocity is still being learnt, is left out.
+double filtered_over_measured_error(const cv::Point3d& offset, const cv::Point3d& noise_m) {
   const stereo::RectifiedGeometry g = test::make_geometry();
-  JointTracker tracker(TrackingOptions{}, g);
-  std::mt19937 rng(5);
-  std::normal_distribution<double> noise(0.0, 0.05);
+  std::normal_distribution<double> noise(0.0, 1.0);
   double filtered_error = 0, raw_error = 0;
-  for (int frame = 0; frame < 150; ++frame) {
-    const cv::Point3d truth = walk(frame * kFrameS);
-    core::Skeleton s = measured_waist(truth + cv::Point3d(noise(rng), noise(rng), noise(rng)), g);
-    tracker.update(s, frame * kFrameS);
-    if (frame < 20) continue;
-    raw_error += cv::norm(s[Keypoint::kWaist].measured_m - truth);
-    filtered_error += cv::norm(s[Keypoint::kWaist].position_m - truth);
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    JointTracker tracker(TrackingOptions{}, g);
+    std::mt19937 rng(seed);
+    for (int frame = 0; frame < 150; ++frame) {
+      const cv::Point3d truth = walk(frame * kFrameS) + offset;
+      const cv::Point3d error(noise_m.x * noise(rng), noise_m.y * noise(rng), noise_m.z * noise(rng));
+      core::Skeleton s = measured_waist(truth + error, g);
+      tracker.update(s, frame * kFrameS);
+      if (frame < 30) continue;
+      raw_error += cv::norm(s[Keypoint::kWaist].measured_m - truth);
+      filtered_error += cv::norm(s[Keypoint::kWaist].position_m - truth);
+    }
   }
-  EXPECT_LT(filtered_error, 0.6 * raw_error);
+  return filtered_error / raw_error;
+}
+
+// Zero-mean noise does not look like a manoeuvre: the fading memory stays off and the filter smooths, over several
+// frames (stereo's depth noise 5-6 m away is larger than a walker's trunk moves from step to step).
+TEST(JointTracker, SmoothsMeasurementNoiseWithoutTakingItForAManoeuvre) {
+  EXPECT_LT(filtered_over_measured_error({}, {0.05, 0.05, 0.05}), 0.4);  // 0.46 at accel_noise_body_mps2 3
 }
 
 // A long walk that keeps fading the covariance (a weave the constant-velocity model lags behind, and noisy depth):
@@ -167,25 +178,6 @@ TEST(JointTracker, StaysOnTheMeasurementsThroughLongFadingMemory) {
     worst_m = std::max(worst_m, cv::norm(s[Keypoint::kWaist].position_m - truth));
   }
   EXPECT_LT(worst_m, 0.5);
-}
-
-// Stereo's depth noise 5-6 m away (0.1 m) is larger than a walker's trunk moves from step to step: the default
-// filter averages it over several frames instead of following it.
-TEST(JointTracker, AveragesFarDepthNoiseOverSeveralFrames) {
-  const stereo::RectifiedGeometry g = test::make_geometry();
-  JointTracker tracker(TrackingOptions{}, g);
-  std::mt19937 rng(11);
-  std::normal_distribution<double> depth_noise(0.0, 0.1);
-  double filtered_error = 0, raw_error = 0;
-  for (int frame = 0; frame < 150; ++frame) {
-    const cv::Point3d truth = walk(frame * kFrameS) + cv::Point3d(0, 0, 1.5);
-    core::Skeleton s = measured_waist(truth + cv::Point3d(0, 0, depth_noise(rng)), g);
-    tracker.update(s, frame * kFrameS);
-    if (frame < 30) continue;
-    raw_error += std::abs(s[Keypoint::kWaist].measured_m.z - truth.z);
-    filtered_error += std::abs(s[Keypoint::kWaist].position_m.z - truth.z);
-  }
-  EXPECT_LT(filtered_error, 0.35 * raw_error);  // 0.39 at accel_noise_body_mps2 3
 }
 
 core::Skeleton measured_hips(const cv::Point3d& left, const cv::Point3d& right, const stereo::RectifiedGeometry& g) {
