@@ -34,7 +34,12 @@ struct TrackingOptions {
   // a step (largest trunk 3D error pooled 51.2 -> 49.3 mm on seeds 201-203, with manoeuvre_fading 4 and
   // manoeuvre_drift 0.9; 3.0 before), and the fading memory catches the turns.
   double accel_noise_body_mps2 = 0.7;
-  double accel_noise_limb_mps2 = 25.0;  // of knees, feet and hands (a swinging foot reaches 4 m/s in 0.1 s)
+  // Of knees, feet and hands: a swinging foot reaches 4-6 m/s in 0.2 s, but a foot point that lands on the other
+  // foot for a frame must not pull the track with it, and a measurement far from the prediction is emitted less
+  // confident. At 15 (25 before) frames with a joint over 20 px pooled 5.0 -> 4.5 % on seeds 201-203 and the
+  // left/right swap rate 4.5 -> 4.2 % (tour 13.6 -> 11.1); the feet's pixel error 5.58 -> 5.61, and below 10 the
+  // feet lag their swing.
+  double accel_noise_limb_mps2 = 15.0;
   // Standard deviation of a joint's x and y measurement: the finders' image-plane errors on the synthetic seeds
   // are 3-7 px at 3.5-4 m, 45-110 mm (at 0.02 m the filter followed every frame's jitter: head 3.95 px on seeds
   // 301-308, 3.73 at 0.07; frames with a joint over 20 px 9.4 -> 7.6 %).

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
 #include <random>
 
 #include "unit/segment/test_geometry.h"
@@ -127,33 +129,85 @@ TEST(JointTracker, CatchesUpWithATurnSoonerThanAFixedFilter) {
   EXPECT_LT(lag_m, 0.7 * fixed_lag_m) << fixed_lag_m;
 }
 
-// The filtered waist's mean 3D error over its measurements' on the walk moved by offset, measured with zero-mean
-// Gaussian noise of these deviations per axis, over eight noise draws; the first second of each, where the
-// velocity is still being learnt, is left out.
-double filtered_over_measured_error(const cv::Point3d& offset, const cv::Point3d& noise_m) {
+struct TrackedFrame {
+  int frame;
+  double filtered_error_m, measured_error_m;
+};
+
+// One joint tracked over eight draws of zero-mean Gaussian measurement noise (these deviations per axis): the true
+// path and the measured one (before the noise) by frame; the first second of each draw, where the velocity is still
+// being learnt, is left out.
+std::vector<TrackedFrame> track_noisy(Keypoint joint, const std::function<cv::Point3d(int)>& truth,
+                                      const std::function<cv::Point3d(int)>& measured, const cv::Point3d& noise_m,
+                                      const TrackingOptions& options = {}) {
   const stereo::RectifiedGeometry g = test::make_geometry();
   std::normal_distribution<double> noise(0.0, 1.0);
-  double filtered_error = 0, raw_error = 0;
+  std::vector<TrackedFrame> frames;
   for (unsigned seed = 1; seed <= 8; ++seed) {
-    JointTracker tracker(TrackingOptions{}, g);
+    JointTracker tracker(options, g);
     std::mt19937 rng(seed);
-    for (int frame = 0; frame < 150; ++frame) {
-      const cv::Point3d truth = walk(frame * kFrameS) + offset;
+    for (int frame = 0; frame < 300; ++frame) {
       const cv::Point3d error(noise_m.x * noise(rng), noise_m.y * noise(rng), noise_m.z * noise(rng));
-      core::Skeleton s = measured_waist(truth + error, g);
+      core::Skeleton s;
+      s.model_level = 6;
+      set_measured(s[joint], measured(frame) + error, g);
       tracker.update(s, frame * kFrameS);
       if (frame < 30) continue;
-      raw_error += cv::norm(s[Keypoint::kWaist].measured_m - truth);
-      filtered_error += cv::norm(s[Keypoint::kWaist].position_m - truth);
+      frames.push_back(
+          {frame, cv::norm(s[joint].position_m - truth(frame)), cv::norm(s[joint].measured_m - truth(frame))});
     }
   }
-  return filtered_error / raw_error;
+  return frames;
+}
+
+double mean_filtered_error_m(const std::vector<TrackedFrame>& frames, const std::function<bool(int)>& counted) {
+  double sum = 0;
+  int count = 0;
+  for (const TrackedFrame& f : frames) {
+    if (!counted(f.frame)) continue;
+    sum += f.filtered_error_m;
+    ++count;
+  }
+  return sum / count;
 }
 
 // Zero-mean noise does not look like a manoeuvre: the fading memory stays off and the filter smooths, over several
 // frames (stereo's depth noise 5-6 m away is larger than a walker's trunk moves from step to step).
 TEST(JointTracker, SmoothsMeasurementNoiseWithoutTakingItForAManoeuvre) {
-  EXPECT_LT(filtered_over_measured_error({}, {0.05, 0.05, 0.05}), 0.4);  // 0.46 at accel_noise_body_mps2 3
+  const auto path = [](int frame) { return walk(frame * kFrameS); };
+  const std::vector<TrackedFrame> frames = track_noisy(Keypoint::kWaist, path, path, {0.05, 0.05, 0.05});
+  double filtered = 0, measured = 0;
+  for (const TrackedFrame& f : frames) {
+    filtered += f.filtered_error_m;
+    measured += f.measured_error_m;
+  }
+  EXPECT_LT(filtered / measured, 0.4);  // 0.46 at accel_noise_body_mps2 3
+}
+
+// A walker's foot: it stands for 60 % of a 1.1 s stride, then swings 1.32 m forward in 0.44 s, up to 6 m/s, and
+// lifts by 0.1 m.
+cv::Point3d striding_foot(double t) {
+  constexpr double kStrideS = 1.1, kSwingS = 0.44, kStrideM = 1.32;
+  const double stride = std::floor(t / kStrideS);
+  const double swing = std::clamp((t - stride * kStrideS - (kStrideS - kSwingS)) / kSwingS, 0.0, 1.0);
+  const double forward = kStrideM * (stride + swing - std::sin(2 * CV_PI * swing) / (2 * CV_PI));
+  return {-1.0 + forward, 0.9 - 0.05 * (1 - std::cos(2 * CV_PI * swing)), 4.0};
+}
+
+// The foot finder's typical gross error: for a frame the foot point lands on the other foot (the legs cross, the far
+// leg merges with the near one). The white acceleration noise of the limbs has to follow the swing, yet not follow
+// such a jump: at accel_noise_limb_mps2 25 the filtered foot went 0.31 m off at the jumps (0.26 at 15), and below 10
+// it lags the swing (0.105 m off elsewhere at 25, 0.104 at 15, 0.108 at 6).
+TEST(JointTracker, FollowsAStridingFootButNotItsJumpsToTheOtherFoot) {
+  const auto jumps = [](int frame) { return frame % 10 == 7; };
+  const auto truth = [](int frame) { return striding_foot(frame * kFrameS); };
+  const auto measured = [&](int frame) {
+    const double t = frame * kFrameS;
+    return jumps(frame) ? striding_foot(t + 0.55) - cv::Point3d(0.66, 0, 0) : striding_foot(t);
+  };
+  const std::vector<TrackedFrame> frames = track_noisy(Keypoint::kFootLeft, truth, measured, {0.05, 0.05, 0.12});
+  EXPECT_LT(mean_filtered_error_m(frames, jumps), 0.28);
+  EXPECT_LT(mean_filtered_error_m(frames, [&](int frame) { return !jumps(frame); }), 0.106);
 }
 
 // A long walk that keeps fading the covariance (a weave the constant-velocity model lags behind, and noisy depth):
