@@ -78,6 +78,8 @@ void visit_fields(pose::PoseOptions& o, Visitor&& field) {
   field("torso_inner_fraction", o.torso_inner_fraction);
   field("trunk_half_depth_m", o.trunk_half_depth_m);
   field("trunk_half_width_m", o.trunk_half_width_m);
+  field("leg_half_depth_m", o.leg_half_depth_m);
+  field("leg_half_width_m", o.leg_half_width_m);
   field("head_depth_weight", o.head_depth_weight);
   field("head_half_width_m", o.head_half_width_m);
   field("head_forward_ratio", o.head_forward_ratio);

@@ -51,6 +51,11 @@ double trunk_centre_offset_m(const PoseOptions& options, const TrunkInputs& trun
                     options.trunk_half_width_m * side_fraction(trunk));
 }
 
+double leg_centre_offset_m(const PoseOptions& options, const TrunkInputs& trunk) {
+  return std::hypot(options.leg_half_depth_m * frontal_fraction(trunk),
+                    options.leg_half_width_m * side_fraction(trunk));
+}
+
 JointDepth::JointDepth(const PoseOptions& options, const stereo::DepthLookup& depth, const TrunkInputs& trunk)
     : options_(options), depth_(depth), trunk_(trunk), centre_row_px_(trunk.waist.y) {
   const stereo::RectifiedGeometry& geometry = depth.geometry();
@@ -148,13 +153,13 @@ std::optional<double> JointDepth::leg_depth_m(Keypoint k, const cv::Point2d& pix
     const double shin_m = depth_.geometry().depth_at_disparity(*disparity_px);
     const double facing_z = trunk_.heading_xz ? trunk_.heading_xz->y : -1.0;
     const double height_m = trunk_.height_px * shin_m / depth_.geometry().focal_px;
-    return shin_m + options_.joint_depth_offset_m + facing_z * options_.foot_forward_ratio * height_m;
+    return shin_m + leg_centre_offset_m(options_, trunk_) + facing_z * options_.foot_forward_ratio * height_m;
   } else {
     const cv::Point2d half(0.0, 0.5 * length_px);
     disparity_px = leg_band_disparity(pixel - half, pixel + half);
   }
   if (!disparity_px || !(*disparity_px > 0)) return std::nullopt;
-  return depth_.geometry().depth_at_disparity(*disparity_px) + options_.joint_depth_offset_m;
+  return depth_.geometry().depth_at_disparity(*disparity_px) + leg_centre_offset_m(options_, trunk_);
 }
 
 std::optional<cv::Point3d> JointDepth::point_of(Keypoint k, const cv::Point2d& pixel) const {

@@ -10,8 +10,9 @@
 // swinging arms, which pass in front of the torso once a stride) is blended in (PoseOptions::head_depth_weight); hips
 // and shoulders then move by their half width along the person's left axis (the near side toward the camera), in
 // depth and across the image from the centre line at the waist and the neck (side_joint_pixel). Feet and
-// knees take the band of their own leg above (around) them, a strip along the leg's line, pushed back by
-// joint_depth_offset_m, a foot also by its length ahead of the shin along the heading. Hands keep their own disparity
+// knees take the band of their own leg above (around) them, a strip along the leg's line, pushed back by the leg's
+// half depth or half width (blended by the heading as the trunk's), a foot also by its length ahead of the shin
+// along the heading. Hands keep their own disparity
 // (they swing). Thread-safety: immutable after construction.
 #pragma once
 
@@ -41,6 +42,8 @@ struct TrunkInputs {
 // The depth behind the surface of the trunk's centre line along the viewing ray: the support of an ellipse of
 // half depth (front to back) and half width (left to right) in the direction of the ray.
 double trunk_centre_offset_m(const PoseOptions& options, const TrunkInputs& trunk);
+// The same for a leg: from its band's surface to its axis.
+double leg_centre_offset_m(const PoseOptions& options, const TrunkInputs& trunk);
 // How frontal the view is: 1 seen from the front or back, 0 from the side (|heading z|, else the direction).
 double frontal_fraction(const TrunkInputs& trunk);
 // How much of the person's front the camera sees: 1 walking toward it, 0 from the side or the back (-heading z,

@@ -87,7 +87,9 @@ struct PoseOptions {
   // walk-toward and walk-away (0.7 measured best of 0.35-0.9 on the synthetic scenarios at 320x240).
   double hip_inward_ratio = 0.7;
   double hip_inward_ratio_lateral = 0.85;  // the same when walking parallel to the camera (side view)
-  double joint_depth_offset_m = 0.08;      // joints lie behind the surface the camera sees: pushed back along the ray
+  // Joints lie behind the surface the camera sees: pushed back along the ray (hands, and every joint without
+  // trunk_depth_from_torso; the trunk and the legs have their half depths and widths).
+  double joint_depth_offset_m = 0.08;
   // Depth of the trunk's joints (head, neck, waist, hips, shoulders; pose/joint_depth.h): the interquartile mean
   // disparity of the torso's interior, moved back to the body's centre line by the trunk's half depth (seen from
   // the front) or half width (from the side), blended by the heading; hips and shoulders then their half width
@@ -113,6 +115,12 @@ struct PoseOptions {
   double hip_half_width_ratio = 0.05;  // hip joint from the midline, fraction of the height (0: no side offset)
   double shoulder_half_width_ratio = 0.105;
   double foot_band_ratio = 0.12;  // feet and knees: depth of their leg's band this long, fraction of body height
+  // The leg's band is its surface: feet and knees lie behind it by the leg's half depth seen from the front, half
+  // width seen from the side (blended as the trunk's). Seen from the side the joint_depth_offset_m of 0.08 put them
+  // 30-47 mm too far on seeds 201-203; the feet's 3D error (scenario mean) 151.7 -> 146.9 mm there, 147.2 -> 142.2 on
+  // 301-308/101/102 (0.08 and 0.04), no scenario worse by more than a millimetre; knees 125 -> 119 mm.
+  double leg_half_depth_m = 0.08;
+  double leg_half_width_m = 0.04;
   // ... and this far each side of the leg's line (fraction of the height, at least a pixel): seen from the front the
   // legs merge in the mask and the middle of a row's run lies between them (0: that middle, as for the torso).
   double leg_band_half_width_ratio = 0.03;

@@ -29,6 +29,8 @@ std::vector<std::string> PoseOptions::validate() const {
   v.in_range("torso_inner_fraction", torso_inner_fraction, 0.05, 1.0);
   v.in_range("trunk_half_depth_m", trunk_half_depth_m, 0.0, 0.5);
   v.in_range("trunk_half_width_m", trunk_half_width_m, 0.0, 0.5);
+  v.in_range("leg_half_depth_m", leg_half_depth_m, 0.0, 0.3);
+  v.in_range("leg_half_width_m", leg_half_width_m, 0.0, 0.3);
   v.in_range("head_depth_weight", head_depth_weight, 0.0, 1.0);
   v.in_range("head_half_width_m", head_half_width_m, 0.0, 0.3);
   v.in_range("head_forward_ratio", head_forward_ratio, -0.1, 0.1);

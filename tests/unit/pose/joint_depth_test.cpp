@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "stereo/matcher.h"
 #include "unit/stereo/test_rig.h"
 
@@ -236,8 +238,35 @@ TEST_F(JointDepthTest, FeetTakeTheirShinNotTheFloor) {
   const double shin_m = geometry_.depth_at_disparity(9.0);
   const double height_m = trunk_.height_px * shin_m / geometry_.focal_px;
   // Interquartile mean of the band: the 3 floor rows of 15 are trimmed away.
-  EXPECT_NEAR(near_foot->z, shin_m + options_.joint_depth_offset_m - options_.foot_forward_ratio * height_m, 1e-9);
+  EXPECT_NEAR(near_foot->z, shin_m + options_.leg_half_depth_m - options_.foot_forward_ratio * height_m, 1e-9);
   EXPECT_GT(far_foot->z, near_foot->z + 0.2);
+}
+
+// Seen from the side a leg's surface is its side, half the leg's width in front of its axis; seen from the front, its
+// front (half its depth); a diagonal view blends the two as the trunk's ellipse does.
+TEST_F(JointDepthTest, LegJointsLieBehindTheirBandByTheLegsHalfDepthOrHalfWidth) {
+  mask_(cv::Rect(150, 120, 6, 60)).setTo(255);  // one leg, rows 120..179
+  disparity16_(cv::Rect(150, 120, 6, 60)).setTo(to_fixed(9.0));
+  const stereo::DepthLookup lookup(disparity16_, geometry_, stereo_options_, mask_);
+  const double shin_m = geometry_.depth_at_disparity(9.0);
+  const auto knee_z = [&](const cv::Point2d& heading) {
+    trunk_.heading_xz = heading;
+    const std::optional<cv::Point3d> knee =
+        JointDepth(options_, lookup, trunk_).point_of(Keypoint::kKneeLeft, {153, 150});
+    EXPECT_TRUE(knee);
+    return knee ? knee->z : 0.0;
+  };
+  EXPECT_NEAR(knee_z({1.0, 0.0}), shin_m + options_.leg_half_width_m, 1e-9);   // walking across
+  EXPECT_NEAR(knee_z({0.0, -1.0}), shin_m + options_.leg_half_depth_m, 1e-9);  // toward the camera
+  const double diagonal = std::sqrt(0.5);
+  EXPECT_NEAR(knee_z({diagonal, diagonal}),
+              shin_m + std::hypot(options_.leg_half_depth_m, options_.leg_half_width_m) * diagonal, 1e-9);
+  // A foot walking across lies neither ahead of nor behind its shin along the ray.
+  trunk_.heading_xz = cv::Point2d(1.0, 0.0);
+  const std::optional<cv::Point3d> foot =
+      JointDepth(options_, lookup, trunk_).point_of(Keypoint::kFootLeft, {153, 179});
+  ASSERT_TRUE(foot);
+  EXPECT_NEAR(foot->z, shin_m + options_.leg_half_width_m, 1e-9);
 }
 
 TEST_F(JointDepthTest, MergedLegsGiveEachFootTheDepthOfItsOwnLeg) {
@@ -258,7 +287,7 @@ TEST_F(JointDepthTest, MergedLegsGiveEachFootTheDepthOfItsOwnLeg) {
   // A foot's point lies ahead of its shin by foot_forward_ratio of the height, toward the camera.
   const auto expected_z = [&](double shin_px) {
     const double shin_m = geometry_.depth_at_disparity(shin_px);
-    return shin_m + options_.joint_depth_offset_m -
+    return shin_m + options_.leg_half_depth_m -
            options_.foot_forward_ratio * trunk_.height_px * shin_m / geometry_.focal_px;
   };
   EXPECT_NEAR(foot_z(options_, Keypoint::kFootLeft, {152, 179}), expected_z(9.0), 1e-9);
