@@ -59,9 +59,9 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // measured 0.071.
       {"walk-right-left", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 106.0, 0.03, 0.95, 0.09, 0.05}},
       // walk-toward (on 2026-12-22) feet: issue 6 target 7.0; measured 7.10; mm_core: issue 6 target 60.0; measured
-      // 72.0; mm_feet: issue 6 target 90.0; measured 288.2; outliers: issue
-      // 6 target 0.01; measured 0.041; speed: issue 6 target 0.05; measured 0.051. (mm_core 64 on 2026-12-24, the
-      // body joints' filter smoothing harder: was 70.)
+      // 72.0; mm_feet: issue 6 target 90.0; measured 288.2; outliers: issue 6 target 0.01; measured 0.041; speed:
+      // issue 6 target 0.05; measured 0.051. (mm_core 64 on 2026-12-24, the body joints' filter smoothing harder: was
+      // 70.)
       {"walk-toward", {2.9, 2.7, 2.8, 3.7, 8.1, 8.0, 6.0, 5.0, 10.0, 72.0, 305.0, 0.03, 0.95, 0.07, 0.07}},
       // walk-away (on 2026-12-22) head: issue 6 target 2.9; measured 3.90; neck: issue 6 target 2.7; measured 2.86;
       // mm_core: issue 6 target 60.0; measured 88.6; mm_feet: issue 6 target 90.0; measured 237.3; swap: issue 6 target

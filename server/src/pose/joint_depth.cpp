@@ -46,14 +46,16 @@ double facing_fraction(const TrunkInputs& trunk) {
   return trunk.heading_xz ? std::max(0.0, -trunk.heading_xz->y) : view_without_heading(trunk);
 }
 
+double centre_offset_m(double half_depth_m, double half_width_m, const TrunkInputs& trunk) {
+  return std::hypot(half_depth_m * frontal_fraction(trunk), half_width_m * side_fraction(trunk));
+}
+
 double trunk_centre_offset_m(const PoseOptions& options, const TrunkInputs& trunk) {
-  return std::hypot(options.trunk_half_depth_m * frontal_fraction(trunk),
-                    options.trunk_half_width_m * side_fraction(trunk));
+  return centre_offset_m(options.trunk_half_depth_m, options.trunk_half_width_m, trunk);
 }
 
 double leg_centre_offset_m(const PoseOptions& options, const TrunkInputs& trunk) {
-  return std::hypot(options.leg_half_depth_m * frontal_fraction(trunk),
-                    options.leg_half_width_m * side_fraction(trunk));
+  return centre_offset_m(options.leg_half_depth_m, options.leg_half_width_m, trunk);
 }
 
 JointDepth::JointDepth(const PoseOptions& options, const stereo::DepthLookup& depth, const TrunkInputs& trunk)

@@ -12,8 +12,7 @@
 // depth and across the image from the centre line at the waist and the neck (side_joint_pixel). Feet and
 // knees take the band of their own leg above (around) them, a strip along the leg's line, pushed back by the leg's
 // half depth or half width (blended by the heading as the trunk's), a foot also by its length ahead of the shin
-// along the heading. Hands keep their own disparity
-// (they swing). Thread-safety: immutable after construction.
+// along the heading. Hands keep their own disparity (they swing). Thread-safety: immutable after construction.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -39,10 +38,12 @@ struct TrunkInputs {
   std::optional<cv::Point2d> heading_xz;  // unit travel direction on the floor (camera x, z)
 };
 
-// The depth behind the surface of the trunk's centre line along the viewing ray: the support of an ellipse of
-// half depth (front to back) and half width (left to right) in the direction of the ray.
+// The depth behind a body part's surface of its centre line along the viewing ray: the support of an ellipse of
+// half depth (front to back) and half width (left to right) in the direction of the ray, the heading giving it.
+double centre_offset_m(double half_depth_m, double half_width_m, const TrunkInputs& trunk);
+// That of the trunk (PoseOptions::trunk_half_depth_m, trunk_half_width_m) and of a leg (leg_half_depth_m,
+// leg_half_width_m: from its band's surface to its axis).
 double trunk_centre_offset_m(const PoseOptions& options, const TrunkInputs& trunk);
-// The same for a leg: from its band's surface to its axis.
 double leg_centre_offset_m(const PoseOptions& options, const TrunkInputs& trunk);
 // How frontal the view is: 1 seen from the front or back, 0 from the side (|heading z|, else the direction).
 double frontal_fraction(const TrunkInputs& trunk);

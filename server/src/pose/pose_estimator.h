@@ -115,15 +115,15 @@ struct PoseOptions {
   double hip_half_width_ratio = 0.05;  // hip joint from the midline, fraction of the height (0: no side offset)
   double shoulder_half_width_ratio = 0.105;
   double foot_band_ratio = 0.12;  // feet and knees: depth of their leg's band this long, fraction of body height
+  // ... and this far each side of the leg's line (fraction of the height, at least a pixel): seen from the front the
+  // legs merge in the mask and the middle of a row's run lies between them (0: that middle, as for the torso).
+  double leg_band_half_width_ratio = 0.03;
   // The leg's band is its surface: feet and knees lie behind it by the leg's half depth seen from the front, half
   // width seen from the side (blended as the trunk's). Seen from the side the joint_depth_offset_m of 0.08 put them
   // 30-47 mm too far on seeds 201-203; the feet's 3D error (scenario mean) 151.7 -> 146.9 mm there, 147.2 -> 142.2 on
   // 301-308/101/102 (0.08 and 0.04), no scenario worse by more than a millimetre; knees 125 -> 119 mm.
   double leg_half_depth_m = 0.08;
   double leg_half_width_m = 0.04;
-  // ... and this far each side of the leg's line (fraction of the height, at least a pixel): seen from the front the
-  // legs merge in the mask and the middle of a row's run lies between them (0: that middle, as for the torso).
-  double leg_band_half_width_ratio = 0.03;
   // The trunk's depth changes along it (camera pitch, the walker's lean): the slope from the torso's upper and
   // lower halves, limited to this tilt from the image plane (0: one depth for the whole trunk). Applied in
   // proportion to how much of the person's front the camera sees (pose/joint_depth.h, facing_fraction): from the
