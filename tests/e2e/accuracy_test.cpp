@@ -49,7 +49,8 @@ constexpr Bounds kIssue6 = {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 
 // 0.046, stand-wave 0 / 0.072, clutter 0 / 0.036, tour 0.086 / 0.074, shadow 0.012 / 0.018.
 // The feet's 3D error (mm_feet) measured again on 2026-12-24 with the legs' own half width seen from the side
 // (pose.leg_half_width_m 0.04, was 0.08): walk-left-right 92, walk-right-left 100, walk-toward 287, walk-away 232,
-// walk-diagonal 173, turn 125, clutter 96, tour 169, shadow 92.
+// walk-diagonal 173, turn 125, clutter 96, tour 169, shadow 92; on 2026-12-25 with the feet's depth from their legs'
+// depth classes walking toward or away (pose.feet_depth_from_leg_classes): walk-toward 243, walk-away 212, tour 166.
 const std::map<std::string, Bounds>& scenario_bounds() {
   static const std::map<std::string, Bounds> bounds = {
       // walk-left-right (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 104.1; outliers: issue 6 target 0.01;
@@ -62,12 +63,12 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // 72.0; mm_feet: issue 6 target 90.0; measured 288.2; outliers: issue 6 target 0.01; measured 0.041; speed:
       // issue 6 target 0.05; measured 0.051. (mm_core 64 on 2026-12-24, the body joints' filter smoothing harder: was
       // 70.)
-      {"walk-toward", {2.9, 2.7, 2.8, 3.7, 8.1, 8.0, 6.0, 5.0, 10.0, 72.0, 305.0, 0.03, 0.95, 0.07, 0.07}},
+      {"walk-toward", {2.9, 2.7, 2.8, 3.7, 8.1, 8.0, 6.0, 5.0, 10.0, 72.0, 258.0, 0.03, 0.95, 0.07, 0.07}},
       // walk-away (on 2026-12-22) head: issue 6 target 2.9; measured 3.90; neck: issue 6 target 2.7; measured 2.86;
       // mm_core: issue 6 target 60.0; measured 88.6; mm_feet: issue 6 target 90.0; measured 237.3; swap: issue 6 target
       // 0.03; measured 0.076; outliers: issue 6 target 0.01; measured 0.130. (mm_core 79.8 on 2026-12-24, the head's
       // lost top found: was 88.6; 77 with the body joints' filter smoothing harder.)
-      {"walk-away", {4.5, 3.3, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 85.0, 246.0, 0.09, 0.95, 0.13, 0.05}},
+      {"walk-away", {4.5, 3.3, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 85.0, 225.0, 0.09, 0.95, 0.13, 0.05}},
       // walk-diagonal (on 2026-12-22) mm_core: issue 6 target 60.0; measured 77.2; mm_feet: issue 6 target 90.0;
       // measured 178.3; swap: issue 6 target 0.03; measured 0.102; outliers: issue 6 target 0.01; measured 0.048.
       // (mm_core 77 on 2026-12-24, the body joints' filter smoothing harder: was 79.)
@@ -85,7 +86,7 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // 2026-12-24; was 74.6; 67 with the body joints' filter smoothing harder);
       // mm_feet: issue 6 target 90.0; measured 171.5; swap: issue 6 target 0.03; measured 0.100; detect: issue 6 target
       // 0.95; measured 0.928; outliers: issue 6 target 0.01; measured 0.082.
-      {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 74.0, 180.0, 0.11, 0.88, 0.1, 0.05}},
+      {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 74.0, 176.0, 0.11, 0.88, 0.1, 0.05}},
       // shadow (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 103.5; outliers: issue 6 target 0.01; measured
       // 0.042.
       {"shadow", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 98.0, 0.03, 0.95, 0.04, 0.05}},

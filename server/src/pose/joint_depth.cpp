@@ -150,7 +150,8 @@ std::optional<double> JointDepth::leg_depth_m(Keypoint k, const cv::Point2d& pix
     const cv::Point2d toward = trunk_.com - pixel;
     const double norm = cv::norm(toward);
     if (norm <= 0) return std::nullopt;
-    disparity_px = leg_band_disparity(pixel, pixel + toward * (length_px / norm));
+    const std::optional<double>& classed = trunk_.feet_disparity_px[k == Keypoint::kFootLeft ? 0 : 1];
+    disparity_px = classed ? classed : leg_band_disparity(pixel, pixel + toward * (length_px / norm));
     if (!disparity_px || !(*disparity_px > 0)) return std::nullopt;
     const double shin_m = depth_.geometry().depth_at_disparity(*disparity_px);
     const double facing_z = trunk_.heading_xz ? trunk_.heading_xz->y : -1.0;

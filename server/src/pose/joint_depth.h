@@ -12,11 +12,13 @@
 // depth and across the image from the centre line at the waist and the neck (side_joint_pixel). Feet and
 // knees take the band of their own leg above (around) them, a strip along the leg's line, pushed back by the leg's
 // half depth or half width (blended by the heading as the trunk's), a foot also by its length ahead of the shin
-// along the heading. Hands keep their own disparity (they swing). Thread-safety: immutable after construction.
+// along the heading (walking toward or away, a foot's disparity is its leg's depth class instead,
+// pose/leg_depth_split.h). Hands keep their own disparity (they swing). Thread-safety: immutable after construction.
 #pragma once
 
 #include <opencv2/core.hpp>
 
+#include <array>
 #include <optional>
 
 #include "core/direction.h"
@@ -36,6 +38,9 @@ struct TrunkInputs {
   double person_disparity_px = 0;  // the silhouette's robust disparity: used when the torso has none
   core::Direction direction = core::Direction::kStationary;
   std::optional<cv::Point2d> heading_xz;  // unit travel direction on the floor (camera x, z)
+  // The left and right foot's disparity from their legs' depth classes (pose/leg_depth_split.h), seen from the
+  // front or back; without one a foot takes its shin's band.
+  std::array<std::optional<double>, 2> feet_disparity_px{};
 };
 
 // The depth behind a body part's surface of its centre line along the viewing ray: the support of an ellipse of

@@ -10,6 +10,7 @@
 #include "pose/joint_depth.h"
 #include "pose/joint_finders.h"
 #include "pose/left_right.h"
+#include "pose/leg_depth_split.h"
 #include "pose/limb_finders.h"
 #include "pose/moments.h"
 #include "stereo/stereo_options.h"
@@ -556,6 +557,7 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
   };
 
   // Level 4: the feet, left/right from the movement direction.
+  std::array<std::optional<double>, 2> feet_disparity;  // left, right: from their legs' depth classes
   if (max_level >= 4 && level == 3) {
     // Walking toward the camera the legs are seen from the front, side by side. Walking away they are split only
     // where eq. 3.8/3.9 fail, near the camera (leg_view): split always, the labels swapped in 9.9 % of frames
@@ -564,6 +566,14 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
     if (const std::optional<Pair> feet = find_feet(body, options_, leg_view(known_heading, body.height_px))) {
       const Pair sides = left_right(*feet, depth, vote_direction(side_heading), body.height_px, body,
                                     kFootDepthRaiseRatio, keepers == nullptr ? nullptr : &keepers->feet, side_heading);
+      if (options_.feet_depth_from_leg_classes &&
+          (walks_toward_camera(known_heading) || walks_away_from_camera(known_heading))) {
+        if (const std::optional<LegDepthClasses> legs = leg_depth_classes(
+                body.feet_mask, body.feet_bbox, depth.disparity16(), body.regions.split_row, body.height_px)) {
+          const std::array<double, 2> disparities = depth_ordered_disparities(*legs, sides);
+          feet_disparity = {disparities[0], disparities[1]};
+        }
+      }
       set(Keypoint::kFootLeft, sides[0]);
       set(Keypoint::kFootRight, sides[1]);
       level = 4;
@@ -650,11 +660,11 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
     // The depth model takes the entering guess too: a walker first seen cut by the view's edge was otherwise
     // taken to face the camera for the half second before the heading is measured, the trunk's centre line 0.08 m
     // behind the surface instead of 0.15 m, and their first frames' waist 0.13 m too near (seeds 201-203).
-    body_parts.emplace(
-        options_, depth,
-        TrunkInputs{level >= 3 ? std::optional<cv::Point2d>(point(Keypoint::kNeck)) : std::nullopt,
-                    level >= 3 ? std::optional<cv::Point2d>(point(Keypoint::kHead)) : std::nullopt,
-                    point(Keypoint::kWaist), body.com, body.height_px, person.disparity_px, direction, side_heading});
+    body_parts.emplace(options_, depth,
+                       TrunkInputs{level >= 3 ? std::optional<cv::Point2d>(point(Keypoint::kNeck)) : std::nullopt,
+                                   level >= 3 ? std::optional<cv::Point2d>(point(Keypoint::kHead)) : std::nullopt,
+                                   point(Keypoint::kWaist), body.com, body.height_px, person.disparity_px, direction,
+                                   side_heading, feet_disparity});
     // The hips and shoulders where the trunk's model puts them (JointDepth::side_joint_pixel): after the side
     // evidence, which took their pixels' order, and before their depth, which is looked up at the pixel.
     for (const Keypoint k : core::keypoints_of_level(level)) point(k) = body_parts->side_joint_pixel(k, point(k));

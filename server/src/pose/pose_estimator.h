@@ -124,6 +124,11 @@ struct PoseOptions {
   // 301-308/101/102 (0.08 and 0.04), no scenario worse by more than a millimetre; knees 125 -> 119 mm.
   double leg_half_depth_m = 0.08;
   double leg_half_width_m = 0.04;
+  // Walking toward or away from the camera the feet take the depth of their legs' classes in the lowest quarter of
+  // the body (pose/leg_depth_split.h) instead of their shin bands, the far class to the foot nearer the far leg:
+  // the feet's 3D error on walk-toward 289 -> 240 mm, walk-away 261 -> 231, tour 167 -> 162 (seeds 201-203;
+  // 274 -> 235, 240 -> 208 and 161 -> 157 on 301-308/101/102), their pixels unchanged.
+  bool feet_depth_from_leg_classes = true;
   // The trunk's depth changes along it (camera pitch, the walker's lean): the slope from the torso's upper and
   // lower halves, limited to this tilt from the image plane (0: one depth for the whole trunk). Applied in
   // proportion to how much of the person's front the camera sees (pose/joint_depth.h, facing_fraction): from the

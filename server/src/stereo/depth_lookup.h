@@ -53,6 +53,7 @@ class DepthLookup {
 
   const RectifiedGeometry& geometry() const { return geometry_; }
   const StereoOptions& options() const { return options_; }
+  const cv::Mat& disparity16() const { return disparity16_; }  // the matcher's map it reads (CV_16S, 1/16 px)
   const core::DepthLookupStats& stats() const { return stats_; }
   void count_body_depth_fallback() { ++stats_.body_depth; }
   void count_body_part_depth() { ++stats_.body_part; }

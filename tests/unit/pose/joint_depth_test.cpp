@@ -242,6 +242,27 @@ TEST_F(JointDepthTest, FeetTakeTheirShinNotTheFloor) {
   EXPECT_GT(far_foot->z, near_foot->z + 0.2);
 }
 
+// Walking toward or away, a foot given its leg's depth class (pose/leg_depth_split.h) takes it instead of its shin
+// band, here the near leg's; the other foot keeps its band.
+TEST_F(JointDepthTest, AFootGivenItsLegsDepthClassTakesItInsteadOfItsBand) {
+  mask_(cv::Rect(150, 120, 20, 60)).setTo(255);  // the legs merged, rows 120..179
+  disparity16_(cv::Rect(150, 120, 20, 60)).setTo(to_fixed(9.0));
+  trunk_.heading_xz = cv::Point2d(0.0, -1.0);  // walking toward the camera
+  trunk_.feet_disparity_px = {std::nullopt, 7.5};
+  const stereo::DepthLookup lookup(disparity16_, geometry_, stereo_options_, mask_);
+  const JointDepth depth(options_, lookup, trunk_);
+  const std::optional<cv::Point3d> left = depth.point_of(Keypoint::kFootLeft, {153, 179});
+  const std::optional<cv::Point3d> right = depth.point_of(Keypoint::kFootRight, {166, 179});
+  ASSERT_TRUE(left && right);
+  const auto foot_z = [&](double disparity_px) {
+    const double shin_m = geometry_.depth_at_disparity(disparity_px);
+    return shin_m + options_.leg_half_depth_m -
+           options_.foot_forward_ratio * trunk_.height_px * shin_m / geometry_.focal_px;
+  };
+  EXPECT_NEAR(left->z, foot_z(9.0), 1e-9);
+  EXPECT_NEAR(right->z, foot_z(7.5), 1e-9);
+}
+
 // Seen from the side a leg's surface is its side, half the leg's width in front of its axis; seen from the front, its
 // front (half its depth); a diagonal view blends the two as the trunk's ellipse does.
 TEST_F(JointDepthTest, LegJointsLieBehindTheirBandByTheLegsHalfDepthOrHalfWidth) {
