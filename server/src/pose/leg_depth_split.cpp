@@ -8,12 +8,12 @@
 #include <vector>
 
 #include "core/check.h"
+#include "stereo/matcher.h"
 
 namespace smc::pose {
 namespace {
 
 constexpr double kBandRatio = 0.25;  // body heights above the lowest row: shins and feet, below the hands
-constexpr double kFixedPointScale = 16.0;
 constexpr std::uint8_t kFarLeg = 1, kNearLeg = 2;
 
 struct Classes {
@@ -53,15 +53,6 @@ std::optional<Classes> otsu_classes(const std::vector<short>& values16) {
   return c;
 }
 
-// As stereo::DepthLookup's bands: robust like a median, but not stepping in the matcher's 1/16 px quanta.
-double interquartile_mean_px(std::vector<short>& values16) {
-  std::sort(values16.begin(), values16.end());
-  const std::size_t lo = values16.size() / 4, hi = std::max(lo + 1, values16.size() - values16.size() / 4);
-  double sum = 0;
-  for (std::size_t i = lo; i < hi; ++i) sum += values16[i];
-  return sum / static_cast<double>(hi - lo) / kFixedPointScale;
-}
-
 struct Leg {
   cv::Point foot;  // band coordinates
   double disparity_px = 0;
@@ -92,13 +83,15 @@ std::optional<Leg> largest_region(const cv::Mat& labels, const cv::Mat& disparit
     sum_x += x;
     ++n;
   }
-  return Leg{cv::Point(sum_x / n, lowest), interquartile_mean_px(values16)};
+  return Leg{cv::Point(sum_x / n, lowest), stereo::interquartile_mean_px(values16)};
 }
 
 }  // namespace
 
-std::optional<LegDepthClasses> leg_depth_classes(const cv::Mat& mask, const cv::Rect& bbox, const cv::Mat& disparity16,
-                                                 int first_row, double height_px, const LegDepthOptions& options) {
+std::optional<LegDepthClasses> leg_depth_classes(const cv::Mat& mask, const cv::Rect& bbox,
+                                                 const stereo::DepthLookup& depth, int first_row, double height_px,
+                                                 const LegDepthOptions& options) {
+  const cv::Mat& disparity16 = depth.disparity16();
   if (mask.empty() || disparity16.empty()) return std::nullopt;
   SMC_CHECK(mask.type() == CV_8UC1 && disparity16.type() == CV_16SC1 && mask.size() == disparity16.size(),
             "CV_8U mask and CV_16S disparity of one size expected");
@@ -114,13 +107,13 @@ std::optional<LegDepthClasses> leg_depth_classes(const cv::Mat& mask, const cv::
     const std::uint8_t* m = band_mask.ptr<std::uint8_t>(y);
     const short* d = band_disparity16.ptr<short>(y);
     for (int x = 0; x < band.width; ++x) {
-      if (m[x] != 0 && d[x] > 0) values16.push_back(d[x]);
+      if (m[x] != 0 && depth.valid(d[x])) values16.push_back(d[x]);
     }
   }
   if (static_cast<int>(values16.size()) < options.min_samples) return std::nullopt;
   const std::optional<Classes> classes = otsu_classes(values16);
   if (!classes || classes->smaller_share < options.min_share ||
-      classes->near_mean16 - classes->far_mean16 < options.min_separation_px * kFixedPointScale) {
+      classes->near_mean16 - classes->far_mean16 < options.min_separation_px * stereo::kDisparityScale) {
     return std::nullopt;
   }
   cv::Mat labels = cv::Mat::zeros(band.size(), CV_8UC1);
@@ -129,7 +122,7 @@ std::optional<LegDepthClasses> leg_depth_classes(const cv::Mat& mask, const cv::
     const short* d = band_disparity16.ptr<short>(y);
     std::uint8_t* label = labels.ptr<std::uint8_t>(y);
     for (int x = 0; x < band.width; ++x) {
-      if (m[x] != 0 && d[x] > 0) label[x] = d[x] > classes->threshold16 ? kNearLeg : kFarLeg;
+      if (m[x] != 0 && depth.valid(d[x])) label[x] = d[x] > classes->threshold16 ? kNearLeg : kFarLeg;
     }
   }
   const std::optional<Leg> far = largest_region(labels, band_disparity16, kFarLeg);

@@ -12,6 +12,8 @@
 #include <array>
 #include <optional>
 
+#include "stereo/depth_lookup.h"
+
 namespace smc::pose {
 
 struct LegDepthOptions {
@@ -29,10 +31,11 @@ struct LegDepthClasses {
 };
 
 // The legs' classes over the rows of the lowest quarter of the body (height_px) at the bottom of bbox, from
-// first_row on; none when the band's disparities do not form two classes as options require. disparity16: CV_16S
-// fixed point (4 fractional bits, stereo::Matcher) of the mask's (CV_8U) size.
-std::optional<LegDepthClasses> leg_depth_classes(const cv::Mat& mask, const cv::Rect& bbox, const cv::Mat& disparity16,
-                                                 int first_row, double height_px, const LegDepthOptions& options = {});
+// first_row on, from the mask's (CV_8U) pixels with a valid disparity in depth's map (of the mask's size); none when
+// the band's disparities do not form two classes as options require.
+std::optional<LegDepthClasses> leg_depth_classes(const cv::Mat& mask, const cv::Rect& bbox,
+                                                 const stereo::DepthLookup& depth, int first_row, double height_px,
+                                                 const LegDepthOptions& options = {});
 
 // The disparities of two feet (pixels, in any order): the far class's for the foot whose column lies nearer the far
 // region's foot than the near region's (more so than the other foot's), the near class's for the other. By column:

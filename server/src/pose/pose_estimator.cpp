@@ -568,8 +568,8 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
                                     kFootDepthRaiseRatio, keepers == nullptr ? nullptr : &keepers->feet, side_heading);
       if (options_.feet_depth_from_leg_classes &&
           (walks_toward_camera(known_heading) || walks_away_from_camera(known_heading))) {
-        if (const std::optional<LegDepthClasses> legs = leg_depth_classes(
-                body.feet_mask, body.feet_bbox, depth.disparity16(), body.regions.split_row, body.height_px)) {
+        if (const std::optional<LegDepthClasses> legs =
+                leg_depth_classes(body.feet_mask, body.feet_bbox, depth, body.regions.split_row, body.height_px)) {
           const std::array<double, 2> disparities = depth_ordered_disparities(*legs, sides);
           feet_disparity = {disparities[0], disparities[1]};
         }

@@ -127,7 +127,7 @@ struct PoseOptions {
   // Walking toward or away from the camera the feet take the depth of their legs' classes in the lowest quarter of
   // the body (pose/leg_depth_split.h) instead of their shin bands, the far class to the foot nearer the far leg:
   // the feet's 3D error on walk-toward 289 -> 240 mm, walk-away 261 -> 231, tour 167 -> 162 (seeds 201-203;
-  // 274 -> 235, 240 -> 208 and 161 -> 157 on 301-308/101/102), their pixels unchanged.
+  // 274 -> 235, 240 -> 208 and 161 -> 157 on 301-308/101/102), their pixels as found.
   bool feet_depth_from_leg_classes = true;
   // The trunk's depth changes along it (camera pitch, the walker's lean): the slope from the torso's upper and
   // lower halves, limited to this tilt from the image plane (0: one depth for the whole trunk). Applied in

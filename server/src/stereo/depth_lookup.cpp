@@ -9,6 +9,15 @@
 
 namespace smc::stereo {
 
+double interquartile_mean_px(std::vector<short>& values16) {
+  SMC_CHECK(!values16.empty(), "no disparities to average");
+  std::sort(values16.begin(), values16.end());
+  const std::size_t lo = values16.size() / 4, hi = std::max(lo + 1, values16.size() - values16.size() / 4);
+  long long sum = 0;
+  for (std::size_t i = lo; i < hi; ++i) sum += values16[i];
+  return static_cast<double>(sum) / static_cast<double>(hi - lo) / kDisparityScale;
+}
+
 DepthLookup::DepthLookup(const cv::Mat& disparity16, const RectifiedGeometry& geometry, const StereoOptions& options,
                          const cv::Mat& mask, std::vector<short>* scratch)
     : disparity16_(disparity16), geometry_(geometry), options_(options), mask_(mask), scratch_(scratch) {
@@ -86,12 +95,7 @@ std::optional<double> DepthLookup::rows_disparity(const cv::Point2d& from, const
     }
   }
   if (values.empty()) return std::nullopt;
-  // Interquartile mean: robust like a median, but not stepping in the matcher's 1/16 px quanta.
-  std::sort(values.begin(), values.end());
-  const std::size_t lo = values.size() / 4, hi = std::max(lo + 1, values.size() - values.size() / 4);
-  long long sum = 0;
-  for (std::size_t i = lo; i < hi; ++i) sum += values[i];
-  return static_cast<double>(sum) / static_cast<double>(hi - lo) / kDisparityScale;
+  return interquartile_mean_px(values);
 }
 
 std::optional<double> DepthLookup::median_outside_mask(const cv::Rect& region, int min_count) const {

@@ -22,6 +22,10 @@ struct DepthSample {
   core::DepthSource source = core::DepthSource::kNone;
 };
 
+// Interquartile mean in pixels of fixed-point disparities (sorted in place): robust like a median, but not stepping
+// in the matcher's 1/16 px quanta. values16 must not be empty.
+double interquartile_mean_px(std::vector<short>& values16);
+
 class DepthLookup {
  public:
   // disparity16: CV_16S fixed point from Matcher; mask: optional CV_8U, non-zero where samples may come from.
@@ -54,6 +58,8 @@ class DepthLookup {
   const RectifiedGeometry& geometry() const { return geometry_; }
   const StereoOptions& options() const { return options_; }
   const cv::Mat& disparity16() const { return disparity16_; }  // the matcher's map it reads (CV_16S, 1/16 px)
+  // Whether a fixed-point disparity of that map is one (not StereoBM's invalid mark, nor 0, "at infinity").
+  bool valid(short value16) const { return value16 >= min_valid_; }
   const core::DepthLookupStats& stats() const { return stats_; }
   void count_body_depth_fallback() { ++stats_.body_depth; }
   void count_body_part_depth() { ++stats_.body_part; }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "unit/stereo/test_rig.h"
+
 namespace smc::pose {
 namespace {
 
@@ -13,6 +15,13 @@ struct FrontalLegs {
   cv::Mat mask = cv::Mat::zeros(240, 320, CV_8UC1);
   cv::Mat disparity16 = cv::Mat::zeros(240, 320, CV_16SC1);
   cv::Rect bbox{100, 80, 31, 120};
+  stereo::RectifiedGeometry geometry = stereo::compute_rectified_geometry(stereo::testing::make_test_calibration());
+  stereo::StereoOptions stereo_options;
+
+  std::optional<LegDepthClasses> classes(int first_row = 0) const {
+    const stereo::DepthLookup depth(disparity16, geometry, stereo_options);
+    return leg_depth_classes(mask, bbox, depth, first_row, kHeightPx);
+  }
 
   FrontalLegs() {
     mask(cv::Rect(100, 80, 31, 120)).setTo(255);
@@ -24,8 +33,7 @@ struct FrontalLegs {
 
 TEST(LegDepthClasses, SplitsTheOverlappingLegsByTheirDisparity) {
   const FrontalLegs legs;
-  const std::optional<LegDepthClasses> classes =
-      leg_depth_classes(legs.mask, legs.bbox, legs.disparity16, 0, kHeightPx);
+  const std::optional<LegDepthClasses> classes = legs.classes();
   ASSERT_TRUE(classes);
   EXPECT_DOUBLE_EQ(classes->far_disparity_px, 7.0);
   EXPECT_DOUBLE_EQ(classes->near_disparity_px, 8.5);
@@ -38,12 +46,11 @@ TEST(LegDepthClasses, KeepsToTheLowestQuarterOfTheBody) {
   FrontalLegs legs;
   // Above the band (rows 80-169) the far leg's disparity is the near one's: it does not count.
   legs.disparity16(cv::Rect(100, 80, 14, 90)).setTo(8 * 16 + 8);
-  const std::optional<LegDepthClasses> classes =
-      leg_depth_classes(legs.mask, legs.bbox, legs.disparity16, 0, kHeightPx);
+  const std::optional<LegDepthClasses> classes = legs.classes();
   ASSERT_TRUE(classes);
   EXPECT_DOUBLE_EQ(classes->far_disparity_px, 7.0);
   // Nor does a band that starts below the person's lower body (first_row) hold enough of it.
-  EXPECT_FALSE(leg_depth_classes(legs.mask, legs.bbox, legs.disparity16, 198, kHeightPx));
+  EXPECT_FALSE(legs.classes(198));
 }
 
 TEST(LegDepthClasses, NoneForOneLegsDepthOrTooSmallAShare) {
@@ -51,20 +58,25 @@ TEST(LegDepthClasses, NoneForOneLegsDepthOrTooSmallAShare) {
   // Both legs at one depth, give or take a quantum of the matcher: its noise, not two legs.
   legs.disparity16(cv::Rect(100, 80, 31, 120)).setTo(8 * 16);
   legs.disparity16(cv::Rect(100, 80, 14, 120)).setTo(8 * 16 + 1);
-  EXPECT_FALSE(leg_depth_classes(legs.mask, legs.bbox, legs.disparity16, 0, kHeightPx));
+  EXPECT_FALSE(legs.classes());
   // A far class of 2 columns in 31 (a fattened edge) is under the smallest share.
   legs.disparity16(cv::Rect(100, 80, 31, 120)).setTo(8 * 16 + 8);
   legs.disparity16(cv::Rect(100, 80, 2, 120)).setTo(7 * 16);
-  EXPECT_FALSE(leg_depth_classes(legs.mask, legs.bbox, legs.disparity16, 0, kHeightPx));
-  // Without disparities there is nothing to split.
+  EXPECT_FALSE(legs.classes());
+  // Without disparities there is nothing to split; StereoBM's invalid marks are none either.
   legs.disparity16.setTo(0);
-  EXPECT_FALSE(leg_depth_classes(legs.mask, legs.bbox, legs.disparity16, 0, kHeightPx));
+  EXPECT_FALSE(legs.classes());
+  legs.stereo_options.min_disparity = 4;
+  legs.disparity16(cv::Rect(100, 80, 14, 120)).setTo((legs.stereo_options.min_disparity - 1) * 16);
+  legs.disparity16(cv::Rect(114, 80, 17, 120)).setTo(8 * 16 + 8);
+  EXPECT_FALSE(legs.classes());
 }
 
 TEST(LegDepthClasses, RejectsMismatchedImages) {
   const FrontalLegs legs;
   const cv::Mat small = cv::Mat::zeros(120, 160, CV_16SC1);
-  EXPECT_THROW(leg_depth_classes(legs.mask, legs.bbox, small, 0, kHeightPx), std::exception);
+  const stereo::DepthLookup depth(small, legs.geometry, legs.stereo_options);
+  EXPECT_THROW(leg_depth_classes(legs.mask, legs.bbox, depth, 0, kHeightPx), std::exception);
 }
 
 TEST(DepthOrderedDisparities, GivesTheFarClassToTheFootBelowTheFarLeg) {
