@@ -90,16 +90,14 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // shadow (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 103.5; outliers: issue 6 target 0.01; measured
       // 0.042.
       {"shadow", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 98.0, 0.03, 0.95, 0.04, 0.05}},
-      // near-wall (on 2026-12-22) head: issue 6 target 2.9; measured 5.75; neck: issue 6 target 2.7; measured 6.18;
-      // waist: issue 6 target 2.8; measured 13.90; hips: issue 6 target 3.7; measured 5.59; feet: issue 6 target 7.0;
-      // measured 14.07; feet_lr: issue 6 target 8.0; measured 17.27; knees: issue 6 target 6.0; measured 9.93;
-      // shoulders: issue 6 target 5.0; measured 9.10; hands: issue 6 target 10.0; measured 21.39; mm_core: issue 6
-      // target 60.0; measured 217.2; mm_feet: issue 6 target 90.0; measured 241.1; swap: issue 6 target 0.03; measured
-      // 0.228; detect: issue 6 target 0.95; measured 0.786; outliers: issue 6 target 0.01; measured 0.863. speed: issue
-      // 6 target 0.05; measured 0.082 on 2026-12-24 (0.039 before pose.torso_inner_fraction 0.5 -> 0.35, which gave
-      // 84 of its frames a filtered speed instead of 70; on seeds 201-203 it went 0.036 -> 0.034, 301-308 0.051 ->
-      // 0.049).
-      {"near-wall", {6.6, 7.1, 15.9, 6.4, 16.1, 19.7, 11.4, 10.4, 24.4, 246.0, 273.0, 0.28, 0.74, 0.93, 0.09}},
+      // near-wall (on 2026-12-25, the floor's fit leaving out the wall: segment/floor_plane.h) head: issue 6 target
+      // 2.9; measured 4.52; neck: target 2.7; measured 4.51; waist: target 2.8; measured 5.82; hips: target 3.7;
+      // measured 5.81; feet: target 7.0; measured 10.18; feet_lr: target 8.0; measured 10.37; knees: target 6.0;
+      // measured 6.67; shoulders: target 5.0; measured 5.37; hands: target 10.0; measured 12.73; mm_core: target
+      // 60.0; measured 89; mm_feet: target 90.0; measured 167; swap: target 0.03; measured 0.048; outliers: target
+      // 0.01; measured 0.333. Detection (0.971) and speed (0.030) are met. Before, with the wall in the floor's fit:
+      // waist 13.90 px, mm_core 217, detection 0.786, outliers 0.863.
+      {"near-wall", {4.9, 4.9, 6.3, 6.3, 11.0, 11.2, 7.2, 5.8, 13.7, 96.0, 180.0, 0.06, 0.95, 0.36, 0.05}},
   };
   return bounds;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "stereo/matcher.h"
 
@@ -22,6 +23,13 @@ constexpr double kNoiseWindowPx = 2.0;   // residuals beyond this are other surf
 constexpr double kMadToSigma = 1.4826;
 constexpr double kMinInlierRatio = 0.35;
 constexpr double kMinSlope = 0.005;  // d grows downward on a floor below the camera (b > 0); walls have b ~ 0
+// A surface facing the camera that holds this share of the samples within the inlier band of one disparity is not
+// the floor, whose disparity grows down the rows (b px a row: the band spans 2 * kInlierPx / b rows, a tenth of the
+// lower part at the synthetic rig's 1.3 m; a floor would need a camera above 4 m to reach this share). It is a wall
+// close behind the person (report 5.1), which then fills the lower part above the floor: a plane through the wall
+// and the floor's far end held more inliers than the floor itself, and removed the person's legs as floor
+// (near-wall's fit put the camera 2.9-4.1 m high instead of 1.3). Its samples are dropped before the fit.
+constexpr double kFrontalSurfaceShare = 0.3;
 constexpr double kMinCameraHeightM = 0.2, kMaxCameraHeightM = 10.0;
 // Weight of a new fit against the model: the camera does not move, and one fit's floor scatters by 0.06-0.15
 // px at the image's centre bottom from refit to refit (its standard deviation on four synthetic recordings), so
@@ -41,6 +49,26 @@ bool plane_through(const cv::Point3f& p, const cv::Point3f& q, const cv::Point3f
 
 double residual(const cv::Vec3d& plane, const cv::Point3f& s) {
   return std::abs(plane[0] * s.x + plane[1] * s.y + plane[2] - s.z);
+}
+
+// Drops the samples of a surface facing the camera (kFrontalSurfaceShare of them within half_band_px of one
+// disparity), if there is one. sorted: scratch for the samples' disparities.
+void drop_frontal_surface(std::vector<cv::Point3f>& samples, double half_band_px, std::vector<float>& sorted) {
+  sorted.clear();
+  for (const cv::Point3f& s : samples) sorted.push_back(s.z);
+  std::sort(sorted.begin(), sorted.end());
+  // The most populated window of width 2 * half_band_px over the sorted disparities (two pointers).
+  std::size_t most = 0, first = 0;
+  float centre_px = 0.0F;
+  for (std::size_t last = 0; last < sorted.size(); ++last) {
+    while (sorted[first] < sorted[last] - 2.0 * half_band_px) ++first;
+    if (last + 1 - first > most) {
+      most = last + 1 - first;
+      centre_px = 0.5F * (sorted[first] + sorted[last]);
+    }
+  }
+  if (static_cast<double>(most) < kFrontalSurfaceShare * static_cast<double>(samples.size())) return;
+  std::erase_if(samples, [&](const cv::Point3f& s) { return std::abs(s.z - centre_px) <= half_band_px; });
 }
 
 // Least squares d = a u + b v + c over the samples within inlier_px of `plane`.
@@ -167,6 +195,8 @@ bool FloorPlane::fit(const cv::Mat& disparity16, cv::Vec3d& plane, double& noise
     samples_.resize(kept);
   }
 
+  drop_frontal_surface(samples_, inlier_px, residuals_);
+  if (samples_.size() < kMinSamples) return false;
   cv::RNG rng(kRansacSeed);  // fixed seed: the same frame always gives the same plane
   const int n = static_cast<int>(samples_.size());
   std::size_t best_inliers = 0;

@@ -2,7 +2,9 @@
 // (u, v, d)), so that floor pixels inside the person's disparity band can be removed (report 3.2 step 4 keeps
 // everything at the person's depth, and the floor at the feet is at that depth too). Fitted by RANSAC with a
 // fixed-seed generator over a subsample of the valid disparities in the lower part of the image, refreshed
-// every few frames and smoothed; rejected unless it slopes like a floor seen from above. The fit also measures
+// every few frames and smoothed; rejected unless it slopes like a floor seen from above. A surface facing the
+// camera that holds a large share of the samples at one disparity (a wall close behind the person, report 5.1) is
+// left out of the fit first: with it, a plane through the wall and the floor's far end won. The fit also measures
 // the disparity noise of the floor (SAD on a slanted, textured floor scatters by several tenths of a pixel),
 // so that the floor can be removed with a margin that covers it.
 // Thread-safety: not thread-safe (keeps the model and sample buffers).

@@ -97,6 +97,29 @@ TEST(FloorPlane, AWallIsNotAFloor) {
   EXPECT_FALSE(floor.valid());
 }
 
+// Report 5.1: a wall close behind the person fills the lower part of the image down to where the floor meets it,
+// and SAD scatters the floor's disparities by most of a pixel.
+cv::Mat near_wall_scene(const stereo::RectifiedGeometry& g, double wall_px, double floor_noise_px) {
+  cv::Mat d = test::constant_disparity(g.image_size, wall_px);
+  cv::RNG rng(11);
+  for (int v = 0; v < d.rows; ++v) {
+    const double floor_px = g.baseline_m * (v - g.cy) / kCameraHeightM;
+    if (floor_px <= wall_px) continue;
+    for (int u = 0; u < d.cols; ++u) d.at<short>(v, u) = test::to_fixed(floor_px + rng.gaussian(floor_noise_px));
+  }
+  return d;
+}
+
+TEST(FloorPlane, AWallCloseBehindThePersonIsLeftOutOfTheFloor) {
+  const stereo::RectifiedGeometry g = test::make_geometry();
+  const double wall_px = g.baseline_m * 65.0 / kCameraHeightM;  // the floor reaches the wall 65 rows below cy
+  FloorPlane floor;
+  ASSERT_TRUE(floor.update(near_wall_scene(g, wall_px, 0.6), g, cv::Rect(), 10));
+  EXPECT_NEAR(floor.camera_height_m(), kCameraHeightM, 0.1);
+  // Above the wall's foot the plane lies far behind the wall, and so behind the person's legs in front of it.
+  EXPECT_LT(floor.disparity_at(160, g.cy + 40), wall_px - 1.5);
+}
+
 TEST(FloorPlane, KeepsItsModelBetweenRefreshes) {
   const stereo::RectifiedGeometry g = test::make_geometry();
   FloorPlane floor;
