@@ -90,14 +90,14 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // shadow (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 103.5; outliers: issue 6 target 0.01; measured
       // 0.042.
       {"shadow", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 98.0, 0.03, 0.95, 0.04, 0.05}},
-      // near-wall (on 2026-12-25, the floor's fit leaving out the wall: segment/floor_plane.h) head: issue 6 target
-      // 2.9; measured 4.52; neck: target 2.7; measured 4.51; waist: target 2.8; measured 5.82; hips: target 3.7;
-      // measured 5.81; feet: target 7.0; measured 10.18; feet_lr: target 8.0; measured 10.37; knees: target 6.0;
-      // measured 6.67; shoulders: target 5.0; measured 5.37; hands: target 10.0; measured 12.73; mm_core: target
-      // 60.0; measured 89; mm_feet: target 90.0; measured 167; swap: target 0.03; measured 0.048; outliers: target
-      // 0.01; measured 0.333. Detection (0.971) and speed (0.030) are met. Before, with the wall in the floor's fit:
-      // waist 13.90 px, mm_core 217, detection 0.786, outliers 0.863.
-      {"near-wall", {4.9, 4.9, 6.3, 6.3, 11.0, 11.2, 7.2, 5.8, 13.7, 96.0, 180.0, 0.06, 0.95, 0.36, 0.05}},
+      // near-wall (on 2026-12-25: the floor's fit leaving out the wall, segment/floor_plane.h, and the silhouette
+      // trimmed to the motion near it, segment.trim_to_motion_near_background) waist: issue 6 target 2.8; measured
+      // 4.06; hips: target 3.7; measured 4.08; feet: target 7.0; measured 8.93; feet_lr: target 8.0; measured 9.09;
+      // hands: target 10.0; measured 10.50; mm_core: target 60.0; measured 68; mm_feet: target 90.0; measured 148;
+      // swap: target 0.03; measured 0.048; outliers: target 0.01; measured 0.155. Head (2.11), neck (2.19), knees
+      // (5.90), shoulders (3.05), detection (0.951) and speed (0.021) are met. Before, with the wall in the floor's
+      // fit: waist 13.90 px, mm_core 217, detection 0.786, outliers 0.863.
+      {"near-wall", {2.9, 2.7, 4.5, 4.5, 9.5, 9.6, 6.0, 5.0, 11.2, 73.0, 158.0, 0.055, 0.95, 0.17, 0.05}},
   };
   return bounds;
 }

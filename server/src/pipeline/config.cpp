@@ -47,6 +47,7 @@ void visit_fields(segment::SegmentOptions& o, Visitor&& field) {
   field("memory_frames", o.memory_frames);
   field("background_peak_fraction", o.background_peak_fraction);
   field("restore_feet", o.restore_feet);
+  field("trim_to_motion_near_background", o.trim_to_motion_near_background);
   field("detect_still_people", o.detect_still_people);
   field("still_person_interval_frames", o.still_person_interval_frames);
   field("still_person_min_score", o.still_person_min_score);

@@ -1,5 +1,7 @@
 #include "segment/segmenter.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include <cmath>
 
 #include "core/check.h"
@@ -10,6 +12,10 @@
 
 namespace smc::segment {
 namespace {
+
+// The motion spans at least this share of the person's height when the whole body moves: walking, the double
+// difference marks the person from head to feet; a waving arm or the legs of a first step span much less.
+constexpr double kWholeBodyMotionShare = 0.7;
 
 constexpr double kSeedQuantile = 0.75;  // of the disparities under the motion mask: the nearest surface
 constexpr int kMinSeedSamples = 10;
@@ -115,6 +121,7 @@ bool Segmenter::motion_seed(const cv::Mat& motion, const cv::Mat& previous_dispa
     seed.person_box |= grown_box(memory_.bbox);
   }
   seed.from_motion = true;
+  seed.motion_box = stats.bbox;
   return true;
 }
 
@@ -161,10 +168,16 @@ bool Segmenter::plausible_still_person(const Silhouette& person, const Seed& see
 
 bool Segmenter::segment_from(const Seed& seed, const cv::Mat& motion, const cv::Mat& disparity16,
                              const FloorPlane* floor, Silhouette& person) {
-  const DisparityBand band = cut_before_background(band_around(seed.disparity_px, options_.depth_band_m, geometry_),
-                                                   seed.disparity_px, disparity16, seed.window, seed.person_box, floor,
-                                                   geometry_, options_.background_peak_fraction, histogram_);
-  const cv::Mat& region = filter_.filter(disparity16, seed.window, band, floor, options_.floor_margin_m);
+  const DisparityBand whole_band = band_around(seed.disparity_px, options_.depth_band_m, geometry_);
+  const DisparityBand band =
+      cut_before_background(whole_band, seed.disparity_px, disparity16, seed.window, seed.person_box, floor, geometry_,
+                            options_.background_peak_fraction, histogram_);
+  const cv::Mat& filtered = filter_.filter(disparity16, seed.window, band, floor, options_.floor_margin_m);
+  const bool near_background = band.low16 > whole_band.low16;
+  const cv::Mat& region =
+      options_.trim_to_motion_near_background && near_background && whole_body_moves(seed, filter_.region_rect())
+          ? trimmed_to_motion(filtered, filter_.region_rect(), motion)
+          : filtered;
 
   const int min_area_px =
       std::max(1, static_cast<int>(std::ceil(options_.min_person_fraction * static_cast<double>(motion.total()))));
@@ -189,6 +202,30 @@ bool Segmenter::segment_from(const Seed& seed, const cv::Mat& motion, const cv::
   person.mask = person_mask_;  // a header: valid until the next segment()
   restore_feet(disparity16, band, floor, person);
   return true;
+}
+
+bool Segmenter::whole_body_moves(const Seed& seed, const cv::Rect& region_box) const {
+  if (!seed.from_motion) return false;
+  const int body_px = memory_.valid ? memory_.bbox.height : region_box.height;
+  return seed.motion_box.height >= kWholeBodyMotionShare * body_px;
+}
+
+const cv::Mat& Segmenter::trimmed_to_motion(const cv::Mat& region, const cv::Rect& roi, const cv::Mat& motion) {
+  if (trimmed_.size() != image_size_) {
+    trimmed_ = cv::Mat::zeros(image_size_, CV_8UC1);
+  } else if (!trimmed_written_.empty()) {
+    trimmed_(trimmed_written_).setTo(0);
+  }
+  trimmed_written_ = roi;
+  if (roi.empty()) return trimmed_;
+  const int reach_px = stereo_options_.block_size / 2;
+  if (motion_kernel_.rows != 2 * reach_px + 1) {
+    motion_kernel_ = cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * reach_px + 1, 2 * reach_px + 1});
+  }
+  // Dilating the roi of the whole mask reads the motion just outside it too.
+  cv::dilate(motion(roi), grown_motion_, motion_kernel_);
+  cv::bitwise_and(region(roi), grown_motion_, trimmed_(roi));
+  return trimmed_;
 }
 
 void Segmenter::restore_feet(const cv::Mat& disparity16, const DisparityBand& band, const FloorPlane* floor,

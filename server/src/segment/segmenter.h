@@ -56,6 +56,11 @@ struct SegmentOptions {
   // The foot rows the floor removal takes are restored in Silhouette::feet_mask (restore_floor_contact); false:
   // feet_mask is the mask.
   bool restore_feet = true;
+  // Report 5.1 again: where the band was cut before a background close behind the person, the SAD window still
+  // spreads the person's disparity over that background beside them (the fattening reaches half the window), and
+  // the band keeps it. Then, while the whole body moves, the region is intersected with the motion grown by half
+  // the SAD window, as report 2.2.1 intersects the double difference with the disparity filter.
+  bool trim_to_motion_near_background = true;
 
   std::vector<std::string> validate() const;
 };
@@ -112,6 +117,7 @@ class Segmenter {
     cv::Rect window;
     cv::Rect person_box;  // where the person may be: the rest of the window is background
     bool from_motion = false;
+    cv::Rect motion_box;  // of the motion mask, when from_motion
   };
   // The last silhouette, used as the seed while nothing moves (report 3.2: the disparity filter segments the
   // whole body even when only part of it moves).
@@ -139,6 +145,12 @@ class Segmenter {
   // floor: the plane to remove, if any.
   bool segment_from(const Seed& seed, const cv::Mat& motion, const cv::Mat& disparity16, const FloorPlane* floor,
                     Silhouette& person);
+  // Whether the motion spans most of the person's height (walking), not a waving arm or the first steps' legs:
+  // then the motion can bound the silhouette. region_box: the disparity region's, the person's height when nobody
+  // is remembered.
+  bool whole_body_moves(const Seed& seed, const cv::Rect& region_box) const;
+  // region (zero outside roi) intersected with the motion grown by half the SAD window, in trimmed_.
+  const cv::Mat& trimmed_to_motion(const cv::Mat& region, const cv::Rect& roi, const cv::Mat& motion);
   // Fills person.feet_mask and feet_bbox from the person's mask (in person_mask_).
   void restore_feet(const cv::Mat& disparity16, const DisparityBand& band, const FloorPlane* floor, Silhouette& person);
 
@@ -158,6 +170,9 @@ class Segmenter {
   cv::Rect person_written_;  // where the last select() may have written into person_mask_
   cv::Mat feet_mask_;        // the silhouette with its feet restored, reused: zero outside feet_written_
   cv::Rect feet_written_;
+  cv::Mat trimmed_;  // the region trimmed to the motion, reused: zero outside trimmed_written_
+  cv::Rect trimmed_written_;
+  cv::Mat grown_motion_, motion_kernel_;
   std::vector<int> column_bottoms_;  // restore_floor_contact's scratch
   std::vector<int> histogram_;
   SegmentationResult result_;

@@ -17,8 +17,12 @@ class Scene {
   static constexpr int kWidth = 40, kHeight = 120, kTop = 80;  // the person: rows 80..199
   static constexpr double kPersonPx = 8.0, kWallPx = 3.0, kCameraHeightM = 1.2;
 
-  Scene()
-      : geometry_(test::make_geometry()),
+  // wall_px: the wall's disparity; fattening_px: how far beside the person the SAD window spreads its disparity
+  // over the wall.
+  explicit Scene(double wall_px = kWallPx, int fattening_px = 0)
+      : wall_px_(wall_px),
+        fattening_px_(fattening_px),
+        geometry_(test::make_geometry()),
         background_(geometry_.image_size, CV_8UC1),
         texture_(kHeight, kWidth, CV_8UC1) {
     cv::RNG rng(11);
@@ -39,17 +43,24 @@ class Scene {
   }
 
   cv::Mat disparity(int x, const cv::Rect& arm = cv::Rect()) const {
-    cv::Mat d = test::constant_disparity(geometry_.image_size, kWallPx);
+    cv::Mat d = test::constant_disparity(geometry_.image_size, wall_px_);
     for (int v = 0; v < d.rows; ++v) {
       const double floor_px = geometry_.baseline_m * (v - geometry_.cy) / kCameraHeightM;
-      if (floor_px > kWallPx) d.row(v).setTo(test::to_fixed(floor_px));
+      if (floor_px > wall_px_) d.row(v).setTo(test::to_fixed(floor_px));
     }
-    d(person_at(x)).setTo(test::to_fixed(kPersonPx));
+    const cv::Rect person = person_at(x);
+    const cv::Rect fattened(person.x - fattening_px_, person.y, person.width + 2 * fattening_px_, person.height);
+    d(fattened &
+      cv::Rect(0, 0, d.cols, geometry_.cy + static_cast<int>(wall_px_ * kCameraHeightM / geometry_.baseline_m)))
+        .setTo(test::to_fixed(kPersonPx));
+    d(person).setTo(test::to_fixed(kPersonPx));
     if (!arm.empty()) d(arm).setTo(test::to_fixed(kPersonPx));
     return d;
   }
 
  private:
+  double wall_px_;
+  int fattening_px_;
   stereo::RectifiedGeometry geometry_;
   cv::Mat background_, texture_;
 };
@@ -118,6 +129,31 @@ TEST(Segmenter, FindsTheMovingRectangleAndExcludesTheFloor) {
 
 // FramePipeline holds the first frame until the second's difference shows where its mover was: the first
 // segment() after a reset then reads the mover's disparity from its own frame.
+TEST(Segmenter, NearTheWallTheSilhouetteKeepsToTheMotionNotTheWallsFattenedDisparity) {
+  // Report 5.1: the wall 0.4 m behind the person lies in the person's band, and the SAD window spreads the
+  // person's disparity 8 px over it on either side, above the wall's foot. The band is cut before the wall, but
+  // the fattened strips stay at the person's disparity; the motion, one frame behind (eq. 2.8: the mover where it
+  // was in frame n-1, here 4 px to the right), grown by half the SAD window, leaves the left strip out.
+  const double wall_px =
+      test::kFocalPx * test::kBaselineM / (test::kFocalPx * test::kBaselineM / Scene::kPersonPx + 0.4);
+  const Scene scene(wall_px, 8);
+  for (const bool trim : {false, true}) {
+    SCOPED_TRACE(trim);
+    SegmentOptions options;
+    options.trim_to_motion_near_background = trim;
+    MotionSegmenter segmenter(options, scene.geometry());
+    for (int frame = 0; frame < 8; ++frame) {
+      const int x = 200 - 4 * frame;
+      const SegmentationResult& result = segmenter.segment(scene.left(x), scene.disparity(x));
+      if (frame < 2) continue;
+      ASSERT_EQ(result.people.size(), 1u) << frame;
+      const cv::Rect box = result.people[0].bbox;
+      EXPECT_EQ(box.x, trim ? x : x - 8) << frame;
+      EXPECT_EQ(box.y, Scene::kTop) << frame;
+    }
+  }
+}
+
 TEST(Segmenter, TheFirstFrameIsSegmentedOnceTheNextFrameShowsTheMotion) {
   const Scene scene;
   DoubleFrameDifference difference(SegmentOptions{}.difference_threshold);
@@ -203,6 +239,26 @@ TEST(Segmenter, SegmentsTheWholeBodyWhenOnlyAnArmMoves) {
     EXPECT_EQ(box.y, Scene::kTop) << frame;
     EXPECT_EQ(box.y + box.height - 1, kLowestKeptRow) << frame;
     EXPECT_GE(box.x + box.width, x + Scene::kWidth) << frame;
+  }
+}
+
+TEST(Segmenter, NearTheWallAWavingArmStillKeepsTheWholeBody) {
+  // Only the arm moves: the motion cannot bound the silhouette, and the disparity filter alone keeps the body.
+  const double wall_px =
+      test::kFocalPx * test::kBaselineM / (test::kFocalPx * test::kBaselineM / Scene::kPersonPx + 0.4);
+  const Scene scene(wall_px);
+  MotionSegmenter segmenter(SegmentOptions{}, scene.geometry());
+  int x = 60;
+  for (int frame = 0; frame < 5; ++frame, x += 4) segmenter.segment(scene.left(x), scene.disparity(x));
+  x -= 4;
+  for (int frame = 0; frame < 6; ++frame) {
+    const cv::Rect arm(x + Scene::kWidth, 120 + (frame % 2) * 12, 8, 10);
+    const SegmentationResult& result = segmenter.segment(scene.left(x, 0, arm), scene.disparity(x, arm));
+    ASSERT_EQ(result.people.size(), 1u) << frame;
+    const cv::Rect box = result.people[0].bbox;
+    EXPECT_EQ(box.x, x) << frame;
+    EXPECT_EQ(box.y, Scene::kTop) << frame;
+    EXPECT_GE(box.y + box.height - 1, Scene::kTop + Scene::kHeight - 10) << frame;
   }
 }
 
