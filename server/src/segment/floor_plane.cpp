@@ -24,11 +24,13 @@ constexpr double kMadToSigma = 1.4826;
 constexpr double kMinInlierRatio = 0.35;
 constexpr double kMinSlope = 0.005;  // d grows downward on a floor below the camera (b > 0); walls have b ~ 0
 // A surface facing the camera that holds this share of the samples within the inlier band of one disparity is not
-// the floor, whose disparity grows down the rows (b px a row: the band spans 2 * kInlierPx / b rows, a tenth of the
-// lower part at the synthetic rig's 1.3 m; a floor would need a camera above 4 m to reach this share). It is a wall
-// close behind the person (report 5.1), which then fills the lower part above the floor: a plane through the wall
-// and the floor's far end held more inliers than the floor itself, and removed the person's legs as floor
-// (near-wall's fit put the camera 2.9-4.1 m high instead of 1.3). Its samples are dropped before the fit.
+// the floor, whose disparity grows down the rows by b = baseline / camera height px a row: the band spans
+// 2 * kInlierPx / b rows, a tenth of the lower part with the synthetic rig (0.12 m, 1.3 m high); a floor reaches this
+// share only from 32 baselines up in a 4:3 image, 24 in a 16:9 one (the band scales with the width, the lower part
+// with the height), and then only that slice of it is dropped, the rest still fitted. It is a wall close behind the
+// person (report 5.1), which fills the lower part above the floor: a plane through the wall and the floor's far end
+// held more inliers than the floor itself, and removed the person's legs as floor (near-wall's fit put the
+// camera 2.9-4.1 m high instead of 1.3). Its samples are dropped before the fit.
 constexpr double kFrontalSurfaceShare = 0.3;
 constexpr double kMinCameraHeightM = 0.2, kMaxCameraHeightM = 10.0;
 // Weight of a new fit against the model: the camera does not move, and one fit's floor scatters by 0.06-0.15
