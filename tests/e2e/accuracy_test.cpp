@@ -63,7 +63,9 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // 72.0; mm_feet: issue 6 target 90.0; measured 288.2; outliers: issue 6 target 0.01; measured 0.041; speed:
       // issue 6 target 0.05; measured 0.051. (mm_core 64 on 2026-12-24, the body joints' filter smoothing harder: was
       // 70.)
-      {"walk-toward", {2.9, 2.7, 2.8, 3.7, 8.1, 8.0, 6.0, 5.0, 10.0, 72.0, 258.0, 0.03, 0.95, 0.07, 0.07}},
+      // (2026-12-25, the far foot from the far leg's class, pose.far_foot_from_leg_classes: feet 7.01 -> 6.25 px, now
+      // met; mm_feet 243 -> 234; outliers 0.048 -> 0.014.)
+      {"walk-toward", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 72.0, 245.0, 0.03, 0.95, 0.02, 0.07}},
       // walk-away (on 2026-12-22) head: issue 6 target 2.9; measured 3.90; neck: issue 6 target 2.7; measured 2.86;
       // mm_core: issue 6 target 60.0; measured 88.6; mm_feet: issue 6 target 90.0; measured 237.3; swap: issue 6 target
       // 0.03; measured 0.076; outliers: issue 6 target 0.01; measured 0.130. (mm_core 79.8 on 2026-12-24, the head's
@@ -86,7 +88,8 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // 2026-12-24; was 74.6; 67 with the body joints' filter smoothing harder);
       // mm_feet: issue 6 target 90.0; measured 171.5; swap: issue 6 target 0.03; measured 0.100; detect: issue 6 target
       // 0.95; measured 0.928; outliers: issue 6 target 0.01; measured 0.082.
-      {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 74.0, 176.0, 0.11, 0.88, 0.1, 0.05}},
+      // (2026-12-25, pose.far_foot_from_leg_classes: mm_feet 166 -> 161, swap 0.091 -> 0.086, outliers 0.073 -> 0.068.)
+      {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 74.0, 170.0, 0.095, 0.88, 0.075, 0.05}},
       // shadow (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 103.5; outliers: issue 6 target 0.01; measured
       // 0.042.
       {"shadow", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 98.0, 0.03, 0.95, 0.04, 0.05}},

@@ -82,6 +82,7 @@ void visit_fields(pose::PoseOptions& o, Visitor&& field) {
   field("leg_half_depth_m", o.leg_half_depth_m);
   field("leg_half_width_m", o.leg_half_width_m);
   field("feet_depth_from_leg_classes", o.feet_depth_from_leg_classes);
+  field("far_foot_from_leg_classes", o.far_foot_from_leg_classes);
   field("head_depth_weight", o.head_depth_weight);
   field("head_half_width_m", o.head_half_width_m);
   field("head_forward_ratio", o.head_forward_ratio);

@@ -141,4 +141,14 @@ std::array<double, 2> depth_ordered_disparities(const LegDepthClasses& classes,
                       : std::array<double, 2>{classes.near_disparity_px, classes.far_disparity_px};
 }
 
+std::optional<std::size_t> point_on_the_far_foots_place(const LegDepthClasses& classes,
+                                                        const std::array<cv::Point2d, 2>& feet, double height_px) {
+  if (cv::norm(feet[0] - feet[1]) >= kOneFootPointsRatio * height_px) return std::nullopt;
+  const cv::Point2d far_foot(classes.far_foot), near_foot(classes.near_foot);
+  if (std::min(cv::norm(feet[0] - far_foot), cv::norm(feet[1] - far_foot)) < kOtherFootRatio * height_px) {
+    return std::nullopt;
+  }
+  return cv::norm(feet[0] - near_foot) > cv::norm(feet[1] - near_foot) ? 0 : 1;
+}
+
 }  // namespace smc::pose

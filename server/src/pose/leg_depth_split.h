@@ -42,4 +42,13 @@ std::optional<LegDepthClasses> leg_depth_classes(const cv::Mat& mask, const cv::
 // a foot's tip can lie on the other foot's lowest rows, not beside it.
 std::array<double, 2> depth_ordered_disparities(const LegDepthClasses& classes, const std::array<cv::Point2d, 2>& feet);
 
+// Walking toward the camera the far foot, higher in the image and overlapped by the near leg, is often missed: both
+// foot points (any order) lie on the near foot, within kOneFootPointsRatio body heights of each other, while the far
+// leg's region ends at least kOtherFootRatio away from both. Then the index of the point to move to the far leg's
+// foot: the one farther from the near leg's foot; else none.
+inline constexpr double kOneFootPointsRatio = 0.12;
+inline constexpr double kOtherFootRatio = 0.05;
+std::optional<std::size_t> point_on_the_far_foots_place(const LegDepthClasses& classes,
+                                                        const std::array<cv::Point2d, 2>& feet, double height_px);
+
 }  // namespace smc::pose

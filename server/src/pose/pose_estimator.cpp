@@ -310,6 +310,20 @@ std::optional<Pair> find_feet(const Body& body, const PoseOptions& options, LegV
   return feet;
 }
 
+// The feet found (index 0 at smaller x) with the far leg's foot in place of a point on the near foot
+// (point_on_the_far_foots_place, PoseOptions::far_foot_from_leg_classes): find_feet's point for the far leg's end.
+Pair with_far_foot(const Pair& feet, const LegDepthClasses& legs, const Body& body, const PoseOptions& options) {
+  const std::optional<std::size_t> moved_index = point_on_the_far_foots_place(legs, feet, body.height_px);
+  if (!moved_index) return feet;
+  const double radius_px = std::max(1.0, options.foot_radius_ratio * body.height_px);
+  const int foot_rows = static_cast<int>(std::lround(options.foot_height_ratio * body.height_px));
+  Pair moved = feet;
+  moved[*moved_index] = local_centroid(body.feet_mask, legs.far_foot, radius_px, legs.far_foot.y - foot_rows);
+  moved[*moved_index].y += options.foot_drop_ratio * body.height_px;
+  if (moved[0].x > moved[1].x) std::swap(moved[0], moved[1]);
+  return moved;
+}
+
 // Seen from the side (walking parallel to the camera) both hip joints lie near the middle of the body's
 // width; seen from the front they lie about a quarter of the width in from each edge.
 double hip_inward_ratio(const PoseOptions& options, core::Direction direction) {
@@ -563,16 +577,19 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
     // where eq. 3.8/3.9 fail, near the camera (leg_view): split always, the labels swapped in 9.9 % of frames
     // instead of 6.6 (seeds 301-308), most of them far off, where the gap between the legs closes. Standing or
     // walking across, the eq. 3.8/3.9 tips are kept.
-    if (const std::optional<Pair> feet = find_feet(body, options_, leg_view(known_heading, body.height_px))) {
+    if (std::optional<Pair> feet = find_feet(body, options_, leg_view(known_heading, body.height_px))) {
+      const bool toward = walks_toward_camera(known_heading);
+      const bool frontal = toward || walks_away_from_camera(known_heading);
+      const std::optional<LegDepthClasses> legs =
+          frontal && (options_.feet_depth_from_leg_classes || options_.far_foot_from_leg_classes)
+              ? leg_depth_classes(body.feet_mask, body.feet_bbox, depth, body.regions.split_row, body.height_px)
+              : std::nullopt;
+      if (legs && toward && options_.far_foot_from_leg_classes) feet = with_far_foot(*feet, *legs, body, options_);
       const Pair sides = left_right(*feet, depth, vote_direction(side_heading), body.height_px, body,
                                     kFootDepthRaiseRatio, keepers == nullptr ? nullptr : &keepers->feet, side_heading);
-      if (options_.feet_depth_from_leg_classes &&
-          (walks_toward_camera(known_heading) || walks_away_from_camera(known_heading))) {
-        if (const std::optional<LegDepthClasses> legs =
-                leg_depth_classes(body.feet_mask, body.feet_bbox, depth, body.regions.split_row, body.height_px)) {
-          const std::array<double, 2> disparities = depth_ordered_disparities(*legs, sides);
-          feet_disparity = {disparities[0], disparities[1]};
-        }
+      if (legs && options_.feet_depth_from_leg_classes) {
+        const std::array<double, 2> disparities = depth_ordered_disparities(*legs, sides);
+        feet_disparity = {disparities[0], disparities[1]};
       }
       set(Keypoint::kFootLeft, sides[0]);
       set(Keypoint::kFootRight, sides[1]);

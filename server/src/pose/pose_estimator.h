@@ -129,6 +129,15 @@ struct PoseOptions {
   // the feet's 3D error on walk-toward 289 -> 240 mm, walk-away 261 -> 231, tour 167 -> 162 (seeds 201-203;
   // 274 -> 235, 240 -> 208 and 161 -> 157 on 301-308/101/102), their pixels as found.
   bool feet_depth_from_leg_classes = true;
+  // Walking toward the camera, when both foot points lie on the near foot and the far leg's class ends elsewhere,
+  // one of them moves to the far leg's foot (pose/leg_depth_split.h, point_on_the_far_foots_place), before left and
+  // right are told: the far foot, higher in the image and overlapped by the near leg, was missed. walk-toward on seeds
+  // 201-203: feet 6.62 -> 5.92 px, 240 -> 229 mm, swaps 2.3 -> 0.9 %, frames with a joint over 20 px 5.9 -> 2.3 %;
+  // tour 8.1 -> 7.5 % (301-308/101/102: 6.69 -> 6.05 px, 2.7 -> 2.1 %, 2.9 -> 1.5 %; tour 7.4 -> 7.1 %). Walking away
+  // it was tried before and swapped more feet (4.1 -> 5.0 %). Both points within 0.08 or 0.16 body heights instead of
+  // 0.12 left walk-toward's feet at 6.12 and 5.89 px; a far foot 0.1 instead of 0.05 from them gave 4.1 % of frames a
+  // joint over 20 px instead of 2.3.
+  bool far_foot_from_leg_classes = true;
   // The trunk's depth changes along it (camera pitch, the walker's lean): the slope from the torso's upper and
   // lower halves, limited to this tilt from the image plane (0: one depth for the whole trunk). Applied in
   // proportion to how much of the person's front the camera sees (pose/joint_depth.h, facing_fraction): from the

@@ -91,5 +91,19 @@ TEST(DepthOrderedDisparities, GivesTheFarClassToTheFootBelowTheFarLeg) {
   EXPECT_DOUBLE_EQ(swapped[1], 7.0);
 }
 
+TEST(FarFootsPlace, MovesThePointOfTheNearFootFarthestFromItsLowestRow) {
+  // The far leg ends at (106, 190), 9 rows above the near foot at (122, 199); both points lie on the near foot.
+  const LegDepthClasses classes{7.0, 8.5, {106, 190}, {122, 199}};
+  // At kHeightPx one foot's points lie within 14 px of each other, the other foot 6 px or more from them.
+  EXPECT_EQ(point_on_the_far_foots_place(classes, {cv::Point2d(118, 198), cv::Point2d(124, 199)}, kHeightPx), 0u);
+  EXPECT_EQ(point_on_the_far_foots_place(classes, {cv::Point2d(123, 199), cv::Point2d(117, 197)}, kHeightPx), 1u);
+  // One point on each foot: nothing to move.
+  EXPECT_FALSE(point_on_the_far_foots_place(classes, {cv::Point2d(106, 191), cv::Point2d(122, 199)}, kHeightPx));
+  // The points 20 px apart are two feet, whatever the classes say.
+  EXPECT_FALSE(point_on_the_far_foots_place(classes, {cv::Point2d(102, 199), cv::Point2d(122, 199)}, kHeightPx));
+  // A point already within 6 px of the far leg's end is on the far foot.
+  EXPECT_FALSE(point_on_the_far_foots_place(classes, {cv::Point2d(110, 193), cv::Point2d(120, 199)}, kHeightPx));
+}
+
 }  // namespace
 }  // namespace smc::pose
