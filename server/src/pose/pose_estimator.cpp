@@ -293,18 +293,23 @@ std::array<std::optional<cv::Point>, 2> foot_tips(const Body& body, LegView view
   return separate_feet(body.feet_mask, body.feet_bbox, tips, body.height_px);
 }
 
-std::optional<Pair> find_feet(const Body& body, const PoseOptions& options, LegView view) {
-  const std::array<std::optional<cv::Point>, 2> tips = foot_tips(body, view);
+// The foot's point at a leg's end: the foot's own pixels near the tip (the rows of the leg above the foot would pull
+// the point up, most in a frontal view, where the shin stands right over the foot), dropped onto the foot's centre.
+cv::Point2d foot_point(const Body& body, const PoseOptions& options, const cv::Point& tip) {
   const double radius_px = std::max(1.0, options.foot_radius_ratio * body.height_px);
   const int foot_rows = static_cast<int>(std::lround(options.foot_height_ratio * body.height_px));
+  cv::Point2d foot = local_centroid(body.feet_mask, tip, radius_px, tip.y - foot_rows);
+  foot.y += options.foot_drop_ratio * body.height_px;
+  return foot;
+}
+
+std::optional<Pair> find_feet(const Body& body, const PoseOptions& options, LegView view) {
+  const std::array<std::optional<cv::Point>, 2> tips = foot_tips(body, view);
   Pair feet;
   for (std::size_t i = 0; i < 2; ++i) {
     // A foot on the frame's edge may be cut off: the true foot is not in the image.
     if (!tips[i] || on_image_border(body.feet_mask, *tips[i])) return std::nullopt;
-    // The foot's own pixels near the tip: the rows of the leg above the foot would pull the point up (most in a
-    // frontal view, where the shin stands right over the foot).
-    feet[i] = local_centroid(body.feet_mask, *tips[i], radius_px, tips[i]->y - foot_rows);
-    feet[i].y += options.foot_drop_ratio * body.height_px;
+    feet[i] = foot_point(body, options, *tips[i]);
     if (feet[i].y - body.com.y < options.min_leg_ratio * body.height_px) return std::nullopt;
   }
   return feet;
@@ -315,11 +320,8 @@ std::optional<Pair> find_feet(const Body& body, const PoseOptions& options, LegV
 Pair with_far_foot(const Pair& feet, const LegDepthClasses& legs, const Body& body, const PoseOptions& options) {
   const std::optional<std::size_t> moved_index = point_on_the_far_foots_place(legs, feet, body.height_px);
   if (!moved_index) return feet;
-  const double radius_px = std::max(1.0, options.foot_radius_ratio * body.height_px);
-  const int foot_rows = static_cast<int>(std::lround(options.foot_height_ratio * body.height_px));
   Pair moved = feet;
-  moved[*moved_index] = local_centroid(body.feet_mask, legs.far_foot, radius_px, legs.far_foot.y - foot_rows);
-  moved[*moved_index].y += options.foot_drop_ratio * body.height_px;
+  moved[*moved_index] = foot_point(body, options, legs.far_foot);
   if (moved[0].x > moved[1].x) std::swap(moved[0], moved[1]);
   return moved;
 }
