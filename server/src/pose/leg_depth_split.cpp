@@ -102,12 +102,18 @@ std::optional<LegDepthClasses> leg_depth_classes(const cv::Mat& mask, const cv::
   if (top > bottom) return std::nullopt;
   const cv::Rect band(inside.x, top, inside.width, bottom - top + 1);
   const cv::Mat band_mask = mask(band), band_disparity16 = disparity16(band);
+  // Every pixel of the band with a disparity is labelled far first, and those above the threshold near once it is
+  // known.
+  cv::Mat labels = cv::Mat::zeros(band.size(), CV_8UC1);
   std::vector<short> values16;
   for (int y = 0; y < band.height; ++y) {
     const std::uint8_t* m = band_mask.ptr<std::uint8_t>(y);
     const short* d = band_disparity16.ptr<short>(y);
+    std::uint8_t* label = labels.ptr<std::uint8_t>(y);
     for (int x = 0; x < band.width; ++x) {
-      if (m[x] != 0 && depth.valid(d[x])) values16.push_back(d[x]);
+      if (m[x] == 0 || !depth.valid(d[x])) continue;
+      label[x] = kFarLeg;
+      values16.push_back(d[x]);
     }
   }
   if (static_cast<int>(values16.size()) < options.min_samples) return std::nullopt;
@@ -116,15 +122,7 @@ std::optional<LegDepthClasses> leg_depth_classes(const cv::Mat& mask, const cv::
       classes->near_mean16 - classes->far_mean16 < options.min_separation_px * stereo::kDisparityScale) {
     return std::nullopt;
   }
-  cv::Mat labels = cv::Mat::zeros(band.size(), CV_8UC1);
-  for (int y = 0; y < band.height; ++y) {
-    const std::uint8_t* m = band_mask.ptr<std::uint8_t>(y);
-    const short* d = band_disparity16.ptr<short>(y);
-    std::uint8_t* label = labels.ptr<std::uint8_t>(y);
-    for (int x = 0; x < band.width; ++x) {
-      if (m[x] != 0 && depth.valid(d[x])) label[x] = d[x] > classes->threshold16 ? kNearLeg : kFarLeg;
-    }
-  }
+  labels.setTo(kNearLeg, (band_disparity16 > classes->threshold16) & (labels == kFarLeg));
   const std::optional<Leg> far = largest_region(labels, band_disparity16, kFarLeg);
   const std::optional<Leg> near = largest_region(labels, band_disparity16, kNearLeg);
   if (!far || !near) return std::nullopt;

@@ -48,7 +48,10 @@ Segmenter::Segmenter(const SegmentOptions& options, const stereo::StereoOptions&
       stereo_options_(stereo_options),
       geometry_(geometry),
       filter_(options.close_kernel_px),
-      detector_(options.still_person_min_score) {}
+      detector_(options.still_person_min_score),
+      // Half the SAD window on either side: how far the matcher spreads a surface's disparity beyond its edge.
+      motion_kernel_(cv::getStructuringElement(
+          cv::MORPH_ELLIPSE, {2 * (stereo_options.block_size / 2) + 1, 2 * (stereo_options.block_size / 2) + 1})) {}
 
 void Segmenter::reset() {
   floor_.reset();
@@ -218,10 +221,6 @@ const cv::Mat& Segmenter::trimmed_to_motion(const cv::Mat& region, const cv::Rec
   }
   trimmed_written_ = roi;
   if (roi.empty()) return trimmed_;
-  const int reach_px = stereo_options_.block_size / 2;
-  if (motion_kernel_.rows != 2 * reach_px + 1) {
-    motion_kernel_ = cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * reach_px + 1, 2 * reach_px + 1});
-  }
   // Dilating the roi of the whole mask reads the motion just outside it too.
   cv::dilate(motion(roi), grown_motion_, motion_kernel_);
   cv::bitwise_and(region(roi), grown_motion_, trimmed_(roi));

@@ -172,7 +172,8 @@ class Segmenter {
   cv::Rect feet_written_;
   cv::Mat trimmed_;  // the region trimmed to the motion, reused: zero outside trimmed_written_
   cv::Rect trimmed_written_;
-  cv::Mat grown_motion_, motion_kernel_;
+  cv::Mat grown_motion_;
+  cv::Mat motion_kernel_;            // the motion's growth in trimmed_to_motion
   std::vector<int> column_bottoms_;  // restore_floor_contact's scratch
   std::vector<int> histogram_;
   SegmentationResult result_;
