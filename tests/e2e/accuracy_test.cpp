@@ -245,6 +245,22 @@ TEST_F(Accuracy, EveryScenarioMeetsItsBounds) {
   }
 }
 
+// A walker who enters and leaves the view on its left has a foot in the left image's strip that the right camera
+// cannot see (less than its disparity plus half the SAD window from the edge): no disparity there, so no depth and
+// no foot. tour's right foot is missed in 5 % of its visible frames on seeds 101/102 (0.950), and in none of those
+// where both cameras see it (1.000 of 542; 59 of its 601 visible frames lie in the strip).
+TEST_F(Accuracy, TourMissesItsRightFootOnlyWhereTheRightCameraCannotSeeIt) {
+  ASSERT_NE(reports_, nullptr);
+  ASSERT_EQ(reports_->count("tour"), 1u);
+  const json& foot = reports_->at("tour")["joints"]["foot_right"];
+  ASSERT_TRUE(foot["detected_in_stereo_view"].is_number());
+  EXPECT_LT(foot["in_stereo_view"].get<int>(), foot["visible"].get<int>());
+  EXPECT_GT(foot["in_stereo_view"].get<int>(), 0);
+  EXPECT_GE(foot["detected_in_stereo_view"].get<double>(), 0.98);
+  EXPECT_GT(foot["detected_in_stereo_view"].get<double>(), foot["detected"].get<double>());
+  EXPECT_TRUE(reports_->at("tour")["lowest_level_detection_rate_in_stereo_view"].is_number());
+}
+
 // The report's Table 4.1 (issue "Core ... pipeline offline"), unchanged: at 320x240, walking parallel to the
 // camera in both directions, every mean pixel error at or below the report's and each level-5 joint detected in
 // at least 90 % of the frames where it is visible, on the seeds that issue fixed.

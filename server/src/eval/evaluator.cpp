@@ -69,6 +69,7 @@ bool inside(const cv::Point2d& pixel, cv::Size size) {
 struct FrameContext {
   cv::Size image_size;
   double height_px = 0;  // person_height_px of the frame's truth
+  const StereoView& stereo_view;
 };
 
 // True when the joint was emitted and scored more than kOutlierPx off. placed (default: estimate) is the
@@ -80,6 +81,10 @@ bool score_joint(JointAccuracy& accuracy, const core::KeypointEstimate* estimate
   if (truth.visible) {
     ++accuracy.visible;
     if (emitted) ++accuracy.detected;
+    if (frame.stereo_view.sees(truth)) {
+      ++accuracy.in_stereo_view;
+      if (emitted) ++accuracy.detected_in_stereo_view;
+    }
   }
   if (!emitted || !inside(truth.pixel, frame.image_size)) return false;
   add_match(accuracy, *estimate, placed != nullptr ? *placed : *estimate, truth, frame.height_px);
@@ -146,6 +151,9 @@ nlohmann::json accuracy_json(const JointAccuracy& a) {
   // A joint never visible (the far hip in a side view) has no detection rate: null, not 0.
   nlohmann::json j = {{"visible", a.visible},
                       {"detected", a.visible > 0 ? nlohmann::json(a.detection_rate()) : nlohmann::json(nullptr)},
+                      {"in_stereo_view", a.in_stereo_view},
+                      {"detected_in_stereo_view",
+                       a.in_stereo_view > 0 ? nlohmann::json(a.stereo_view_detection_rate()) : nlohmann::json(nullptr)},
                       {"frames_over_20px", a.over_20px},
                       {"frames_scored", a.pixel_error.count()}};
   const nlohmann::json none(nullptr);
@@ -230,6 +238,8 @@ void JointAccuracy::merge(const JointAccuracy& other) {
   for (const auto& [band, stats] : other.position_error_by_depth) position_error_by_depth[band].merge(stats);
   visible += other.visible;
   detected += other.detected;
+  in_stereo_view += other.in_stereo_view;
+  detected_in_stereo_view += other.detected_in_stereo_view;
   over_20px += other.over_20px;
 }
 
@@ -263,14 +273,38 @@ int EvaluationReport::level_in_use() const {
   return best;
 }
 
-double EvaluationReport::lowest_level_detection_rate() const {
+namespace {
+
+// The lowest rate among the joints of the level in use that counted() says have frames to rate.
+template <typename Counted, typename Rate>
+double lowest_level_rate(const EvaluationReport& report, Counted counted, Rate rate) {
   double lowest = 1.0;
-  for (const Keypoint k : core::keypoints_of_level(level_in_use())) {
+  for (const Keypoint k : core::keypoints_of_level(report.level_in_use())) {
     if (!core::is_joint(k)) continue;
-    const auto found = joints.find(std::string(core::name_of(k)));
-    if (found != joints.end() && found->second.visible > 0) lowest = std::min(lowest, found->second.detection_rate());
+    const auto found = report.joints.find(std::string(core::name_of(k)));
+    if (found != report.joints.end() && counted(found->second)) lowest = std::min(lowest, rate(found->second));
   }
   return lowest;
+}
+
+}  // namespace
+
+double EvaluationReport::lowest_level_detection_rate() const {
+  return lowest_level_rate(
+      *this, [](const JointAccuracy& a) { return a.visible > 0; },
+      [](const JointAccuracy& a) { return a.detection_rate(); });
+}
+
+double EvaluationReport::lowest_level_stereo_view_detection_rate() const {
+  return lowest_level_rate(
+      *this, [](const JointAccuracy& a) { return a.in_stereo_view > 0; },
+      [](const JointAccuracy& a) { return a.stereo_view_detection_rate(); });
+}
+
+bool StereoView::sees(const capture::GroundTruthJoint& truth) const {
+  if (!(focal_baseline_px_m > 0)) return true;
+  if (!(truth.position_m.z > 0)) return false;
+  return truth.pixel.x >= focal_baseline_px_m / truth.position_m.z + half_window_px;
 }
 
 double ErrorStats::stddev() const {
@@ -280,7 +314,7 @@ double ErrorStats::stddev() const {
 }
 
 EvaluationReport score(const std::vector<core::FrameResult>& results, const std::vector<capture::GroundTruthRow>& truth,
-                       cv::Size image_size, int speed_window_frames) {
+                       cv::Size image_size, int speed_window_frames, const StereoView& stereo_view) {
   EvaluationReport report;
   std::map<std::int64_t, const capture::GroundTruthRow*> truth_by_frame;
   for (const capture::GroundTruthRow& row : truth) {
@@ -304,7 +338,7 @@ EvaluationReport score(const std::vector<core::FrameResult>& results, const std:
     const int level = person != nullptr ? std::clamp(person->skeleton.model_level, 0, core::kMaxModelLevel) : 0;
     ++report.level_frames[static_cast<std::size_t>(level)];
     const core::Skeleton* skeleton = person != nullptr ? &person->skeleton : nullptr;
-    const FrameContext frame{image_size, person_height_px(row)};
+    const FrameContext frame{image_size, person_height_px(row), stereo_view};
     bool outlier = false;
     for (int i = 0; i < core::kJointCount; ++i) {
       const auto k = static_cast<Keypoint>(i);
@@ -334,16 +368,32 @@ EvaluationReport score(const std::vector<core::FrameResult>& results, const std:
   return report;
 }
 
+namespace {
+
+// The pipeline matches at its processing size; the ground truth is in the camera's rectified pixels.
+StereoView stereo_view_of(const pipeline::FramePipeline& pipeline) {
+  const stereo::RectifiedGeometry& geometry = pipeline.geometry();
+  if (geometry.image_size.width <= 0) return {};
+  const double to_camera = static_cast<double>(pipeline.camera_size().width) / geometry.image_size.width;
+  return {to_camera * geometry.focal_px * geometry.baseline_m,
+          static_cast<int>(std::lround(to_camera * (pipeline.config().stereo.block_size / 2)))};
+}
+
+}  // namespace
+
 EvaluationReport evaluate_recording(const std::filesystem::path& recording, const pipeline::Config& config) {
   const std::filesystem::path truth_file = capture::RecordingPaths{recording}.groundtruth();
   const std::vector<capture::GroundTruthRow> truth = capture::load_groundtruth(truth_file);
   if (truth.empty()) throw core::InputError(truth_file.string() + ": no ground-truth rows, nothing to compare with");
   std::vector<core::FrameResult> results;
-  pipeline::process_recording(
-      recording, config, {},
-      [&](const core::FrameResult& frame, const pipeline::FramePipeline&, double) { results.push_back(frame); });
+  StereoView stereo_view;
+  pipeline::process_recording(recording, config, {},
+                              [&](const core::FrameResult& frame, const pipeline::FramePipeline& pipeline, double) {
+                                results.push_back(frame);
+                                if (!(stereo_view.focal_baseline_px_m > 0)) stereo_view = stereo_view_of(pipeline);
+                              });
   const capture::RecordingInfo info = capture::load_recording_info(recording);
-  EvaluationReport report = score(results, truth, info.eye_size, config.metrics.speed_window_frames);
+  EvaluationReport report = score(results, truth, info.eye_size, config.metrics.speed_window_frames, stereo_view);
   report.recording = recording.string();
   report.source = info.source;
   report.scenario = scenario_of(info, recording);
@@ -427,6 +477,7 @@ nlohmann::json EvaluationReport::to_json() const {
           {"model_level_frames", level_frames},
           {"model_level", level_in_use()},
           {"lowest_level_detection_rate", lowest_level_detection_rate()},
+          {"lowest_level_detection_rate_in_stereo_view", lowest_level_stereo_view_detection_rate()},
           {"fraction_frames_with_joint_over_20px", outlier_frame_rate()},
           {"speed",
            {{"mean_abs_error_mps", speed_error_mps.mean()},
@@ -533,8 +584,10 @@ std::string EvaluationReport::to_table() const {
     if (level_frames[static_cast<std::size_t>(level)] > 0)
       out << " " << level << " (" << level_frames[static_cast<std::size_t>(level)] << ")";
   }
-  std::snprintf(line, sizeof line, "; lowest detection rate of the level-%d joints %.1f %%\n", level_in_use(),
-                100.0 * lowest_level_detection_rate());
+  std::snprintf(line, sizeof line,
+                "; lowest detection rate of the level-%d joints %.1f %% (%.1f %% where both cameras see them)\n",
+                level_in_use(), 100.0 * lowest_level_detection_rate(),
+                100.0 * lowest_level_stereo_view_detection_rate());
   out << line;
   return out.str();
 }

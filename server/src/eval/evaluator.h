@@ -56,10 +56,17 @@ struct JointAccuracy {
   ErrorStats position_error;    // mm, same frames when the emitted joint has depth
   // The same 3D errors by the true joint's depth (z), keyed by the metre it rounds to: 3 holds 2.5 to 3.5 m.
   std::map<int, ErrorStats> position_error_by_depth;
-  std::int64_t visible = 0;    // frames where the ground truth marks it visible
-  std::int64_t detected = 0;   // of those, frames where the pipeline emitted it
+  std::int64_t visible = 0;   // frames where the ground truth marks it visible
+  std::int64_t detected = 0;  // of those, frames where the pipeline emitted it
+  // Of the visible frames, those where the right camera sees the joint too (StereoView), and of those the frames
+  // where it was emitted: a joint only the left camera sees has no disparity, so no depth.
+  std::int64_t in_stereo_view = 0;
+  std::int64_t detected_in_stereo_view = 0;
   std::int64_t over_20px = 0;  // emitted with an error above kOutlierPx
   double detection_rate() const { return visible > 0 ? static_cast<double>(detected) / visible : 0.0; }
+  double stereo_view_detection_rate() const {
+    return in_stereo_view > 0 ? static_cast<double>(detected_in_stereo_view) / in_stereo_view : 0.0;
+  }
   // Of the frames where the error was measured, the fraction above kOutlierPx.
   double over_20px_rate() const {
     return pixel_error.count() > 0 ? static_cast<double>(over_20px) / pixel_error.count() : 0.0;
@@ -98,6 +105,8 @@ struct EvaluationReport {
   // Lowest detection rate where visible of the joints of level_in_use() (core::keypoints_of_level); 1 when
   // none of them was visible.
   double lowest_level_detection_rate() const;
+  // The same over the frames where both cameras see the joint (JointAccuracy::in_stereo_view).
+  double lowest_level_stereo_view_detection_rate() const;
   // Pools another report's frames into this one (scenario and source kept when they agree, else "mixed").
   void merge(const EvaluationReport& other);
   nlohmann::json to_json() const;
@@ -116,10 +125,20 @@ std::vector<EvaluationReport> pool_by_scenario(const std::vector<EvaluationRepor
 // The scenario a recording shows: the second word of a "synth SCENARIO seed N" source, else the folder name.
 std::string scenario_of(const capture::RecordingInfo& info, const std::filesystem::path& folder);
 
+// Where the right camera of the rectified pair sees a joint too: its true column lies at least its disparity
+// (focal * baseline / depth) plus the correlation window's half from the left image's left edge
+// (stereo::matchable_area); left of that its window in the right image leaves that image. focal_baseline_px_m 0:
+// unknown, every visible joint counts as seen by both.
+struct StereoView {
+  double focal_baseline_px_m = 0.0;  // of the rectified pair, in the pixels of the ground truth
+  int half_window_px = 0;
+  bool sees(const capture::GroundTruthJoint& truth) const;
+};
+
 // Scores pipeline results (one per frame, in order) against ground-truth rows of person 0.
 // image_size: of the rectified left image, to tell joints inside the image from those outside.
 EvaluationReport score(const std::vector<core::FrameResult>& results, const std::vector<capture::GroundTruthRow>& truth,
-                       cv::Size image_size, int speed_window_frames);
+                       cv::Size image_size, int speed_window_frames, const StereoView& stereo_view = {});
 
 // Runs the pipeline over the recording and scores it; throws core::InputError when groundtruth.csv is
 // missing or malformed.

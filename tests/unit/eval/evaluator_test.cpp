@@ -299,16 +299,23 @@ TEST(EvaluationReport, TableNamesTheScenarioAndTheNewColumns) {
   EXPECT_THAT(table, HasSubstr("left/right feet swapped in 0.0 % of 1 frames"));
 }
 
+// A level-4 frame with every joint of the level emitted on its true pixel: head, neck, waist and the feet.
+core::FrameResult level4_frame(std::int64_t frame) {
+  core::FrameResult r = result_frame(frame, 0.0, false);
+  core::Skeleton& s = r.people.front().skeleton;
+  s[Keypoint::kNeck] = estimate_at({100, 100});
+  s[Keypoint::kWaist] = estimate_at({100, 100});
+  return r;
+}
+
 // Level 4 emits head, neck, waist and the feet; the knees and hands (level 6) are never emitted and must not
 // pull the lowest detection rate to 0.
 TEST(EvaluationReport, LowestDetectionRateUsesTheJointsOfTheLevelInUse) {
   std::vector<core::FrameResult> results;
   std::vector<capture::GroundTruthRow> truth;
   for (int frame = 0; frame < 4; ++frame) {
-    core::FrameResult r = result_frame(frame, 0.0, false);
+    core::FrameResult r = level4_frame(frame);
     core::Skeleton& s = r.people.front().skeleton;
-    s[Keypoint::kNeck] = estimate_at({100, 100});
-    s[Keypoint::kWaist] = estimate_at({100, 100});
     if (frame == 3) s[Keypoint::kFootLeft].found = false;  // detected in 3 of 4 frames
     results.push_back(r);
     truth.push_back(truth_row(frame));
@@ -324,6 +331,56 @@ TEST(EvaluationReport, LowestDetectionRateUsesTheJointsOfTheLevelInUse) {
   EXPECT_EQ(json["model_level"], 4);
   EXPECT_EQ(json["model_level_frames"][4], 4);
   EXPECT_DOUBLE_EQ(json["lowest_level_detection_rate"].get<double>(), 0.75);
+}
+
+// The right camera of a pair with f * b = 30 px m sees a joint at 3.5 m (disparity 8.6 px, window half 4) from column
+// 12.6 on: the left foot at column 10 is visible to the left camera only. Missed in every frame, it pulls the
+// detection rate where visible down, not the rate where both cameras see the joint.
+TEST(Score, DetectionWhereBothCamerasSeeLeavesOutTheLeftImagesStrip) {
+  std::vector<core::FrameResult> results;
+  std::vector<capture::GroundTruthRow> truth;
+  for (int frame = 0; frame < 4; ++frame) {
+    core::FrameResult r = level4_frame(frame);
+    core::Skeleton& s = r.people.front().skeleton;
+    s[Keypoint::kFootLeft].found = false;
+    if (frame == 3) s[Keypoint::kFootRight].found = false;  // missed once where both cameras see it
+    results.push_back(r);
+    truth.push_back(truth_row(frame));
+    truth.back()[Keypoint::kFootLeft].pixel = {10, 140};
+  }
+  const StereoView view{30.0, 4};
+  const EvaluationReport report = score(results, truth, kImage, 5, view);
+  const JointAccuracy& left = report.joints.at("foot_left");
+  EXPECT_EQ(left.visible, 4);
+  EXPECT_EQ(left.in_stereo_view, 0);
+  EXPECT_DOUBLE_EQ(left.detection_rate(), 0.0);
+  const JointAccuracy& right = report.joints.at("foot_right");
+  EXPECT_EQ(right.in_stereo_view, 4);
+  EXPECT_DOUBLE_EQ(right.stereo_view_detection_rate(), 0.75);
+  EXPECT_DOUBLE_EQ(report.lowest_level_detection_rate(), 0.0);
+  EXPECT_DOUBLE_EQ(report.lowest_level_stereo_view_detection_rate(), 0.75);
+  const nlohmann::json json = report.to_json();
+  EXPECT_EQ(json["joints"]["foot_left"]["in_stereo_view"].get<int>(), 0);
+  EXPECT_TRUE(json["joints"]["foot_left"]["detected_in_stereo_view"].is_null());
+  EXPECT_DOUBLE_EQ(json["joints"]["foot_right"]["detected_in_stereo_view"].get<double>(), 0.75);
+  EXPECT_DOUBLE_EQ(json["lowest_level_detection_rate_in_stereo_view"].get<double>(), 0.75);
+  // Pooled reports add the counts.
+  EvaluationReport pooled = report;
+  pooled.merge(report);
+  EXPECT_EQ(pooled.joints.at("foot_right").in_stereo_view, 8);
+  EXPECT_EQ(pooled.joints.at("foot_right").detected_in_stereo_view, 6);
+}
+
+TEST(StereoView, WithoutTheRigEveryVisibleJointCountsAsSeenByBoth) {
+  capture::GroundTruthJoint truth;
+  truth.pixel = {0, 0};
+  truth.position_m = {0, 0, 3.0};
+  EXPECT_TRUE(StereoView{}.sees(truth));
+  EXPECT_FALSE((StereoView{30.0, 4}.sees(truth)));
+  truth.pixel = {14, 0};  // disparity 10 + half window 4
+  EXPECT_TRUE((StereoView{30.0, 4}.sees(truth)));
+  truth.position_m.z = 0;  // behind the camera: no right-image column
+  EXPECT_FALSE((StereoView{30.0, 4}.sees(truth)));
 }
 
 TEST(EvaluationReport, LevelInUseIsTheLevelOfMostFramesAndMerges) {
