@@ -196,9 +196,21 @@ void JointTracker::update_joint(Track& track, core::KeypointEstimate& joint, boo
   // An outlier or an unmeasured joint: the prediction, less certain the longer it has coasted.
   joint.position_m = position_of(track.filter.statePost);
   joint.velocity_mps = velocity_of(track.filter.statePost);
-  if (!measured) joint.pixel = geometry_.project(joint.position_m);
+  // A rejected measurement keeps its pixel when it lies near the prediction's (a depth outlier); one far from it in
+  // the image as well is wrong there too, and takes the prediction's.
+  if (!measured || off_the_prediction_in_the_image(track, joint)) joint.pixel = geometry_.project(joint.position_m);
   const int frames = std::max(track.coasted, track.rejections);
   joint.confidence = std::min(measured ? joint.confidence : 1.0, 0.6) / (1.0 + frames);
+}
+
+bool JointTracker::off_the_prediction_in_the_image(const Track& track, const core::KeypointEstimate& joint) const {
+  const cv::Point3d predicted = position_of(track.filter.statePost);
+  if (!(predicted.z > 0)) return false;
+  const cv::Mat& p = track.filter.errorCovPost;
+  const double sigma_m =
+      std::sqrt(std::max(p.at<double>(0, 0), p.at<double>(1, 1)) + measurement_noise_.at<double>(0, 0));
+  const double sigma_px = sigma_m * geometry_.focal_px / predicted.z;
+  return cv::norm(joint.measured_pixel - geometry_.project(predicted)) > options_.gate_sigmas * sigma_px;
 }
 
 void JointTracker::follow_manoeuvre(Track& track, const cv::Point3d& position_m) const {

@@ -34,6 +34,16 @@ core::Skeleton measured_waist(const cv::Point3d& p, const stereo::RectifiedGeome
 
 cv::Point3d walk(double t) { return {-1.0 + 1.2 * t, 0.1, 4.0}; }  // 1.2 m/s to the right
 
+// Feeds the tracker a second of walk()'s waist; returns the next frame's index.
+int walked_a_second(JointTracker& tracker, const stereo::RectifiedGeometry& g) {
+  constexpr int kFrames = 30;
+  for (int frame = 0; frame < kFrames; ++frame) {
+    core::Skeleton s = measured_waist(walk(frame * kFrameS), g);
+    tracker.update(s, frame * kFrameS);
+  }
+  return kFrames;
+}
+
 TEST(JointTracker, PredictsAConstantVelocityTrackThroughAGap) {
   const stereo::RectifiedGeometry g = test::make_geometry();
   TrackingOptions options;
@@ -67,11 +77,7 @@ TEST(JointTracker, RejectsAnOutlierAndRestartsWhenTheMeasurementPersists) {
   const stereo::RectifiedGeometry g = test::make_geometry();
   TrackingOptions options;
   JointTracker tracker(options, g);
-  int frame = 0;
-  for (; frame < 30; ++frame) {
-    core::Skeleton s = measured_waist(walk(frame * kFrameS), g);
-    tracker.update(s, frame * kFrameS);
-  }
+  int frame = walked_a_second(tracker, g);
   // One frame 0.6 m off in depth (a background disparity): rejected, the prediction emitted instead.
   const cv::Point3d outlier = walk(frame * kFrameS) + cv::Point3d(0, 0, 0.6);
   core::Skeleton s = measured_waist(outlier, g);
@@ -98,6 +104,30 @@ TEST(JointTracker, RejectsAnOutlierAndRestartsWhenTheMeasurementPersists) {
     }
   }
   EXPECT_EQ(last, TrackState::kFiltered);
+}
+
+// A measurement rejected for its depth keeps its pixel, which the image got right; one rejected 0.5 m up (a
+// silhouette merged with the background above the head: 30 px at 4 m) is wrong in the image too, and takes the
+// prediction's pixel.
+TEST(JointTracker, ARejectedJointKeepsItsPixelOnlyWhereTheImageAgreesWithThePrediction) {
+  const stereo::RectifiedGeometry g = test::make_geometry();
+  const TrackingOptions options;
+  JointTracker tracker(options, g);
+  int frame = walked_a_second(tracker, g);
+  const cv::Point3d deeper = walk(frame * kFrameS) + cv::Point3d(0, 0, 0.6);
+  core::Skeleton depth_outlier = measured_waist(deeper, g);
+  tracker.update(depth_outlier, frame * kFrameS);
+  ASSERT_EQ(depth_outlier[Keypoint::kWaist].track, TrackState::kRejected);
+  EXPECT_EQ(depth_outlier[Keypoint::kWaist].pixel, g.project(deeper));
+  ++frame;
+  const cv::Point3d higher = walk(frame * kFrameS) + cv::Point3d(0, -0.5, 0);
+  core::Skeleton image_outlier = measured_waist(higher, g);
+  tracker.update(image_outlier, frame * kFrameS);
+  const core::KeypointEstimate& w = image_outlier[Keypoint::kWaist];
+  ASSERT_EQ(w.track, TrackState::kRejected);
+  EXPECT_EQ(w.measured_pixel, g.project(higher));
+  EXPECT_LT(cv::norm(w.pixel - g.project(walk(frame * kFrameS))), 1.0);
+  EXPECT_EQ(w.pixel, g.project(w.position_m));
 }
 
 // A sharp turn back: walking right at 1.2 m/s, then braking at 8 m/s^2 and walking back (a turn of 0.3 m radius
