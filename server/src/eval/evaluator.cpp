@@ -304,7 +304,9 @@ double EvaluationReport::lowest_level_stereo_view_detection_rate() const {
 bool StereoView::sees(const capture::GroundTruthJoint& truth) const {
   if (!(focal_baseline_px_m > 0)) return true;
   if (!(truth.position_m.z > 0)) return false;
-  return truth.pixel.x >= focal_baseline_px_m / truth.position_m.z + half_window_px;
+  const cv::Point2d& p = truth.pixel;
+  return p.x >= focal_baseline_px_m / truth.position_m.z + half_window_px && p.x < image_size.width - half_window_px &&
+         p.y >= half_window_px && p.y < image_size.height - half_window_px;
 }
 
 double ErrorStats::stddev() const {
@@ -376,7 +378,7 @@ StereoView stereo_view_of(const pipeline::FramePipeline& pipeline) {
   if (geometry.image_size.width <= 0) return {};
   const double to_camera = static_cast<double>(pipeline.camera_size().width) / geometry.image_size.width;
   return {to_camera * geometry.focal_px * geometry.baseline_m,
-          static_cast<int>(std::lround(to_camera * (pipeline.config().stereo.block_size / 2)))};
+          static_cast<int>(std::lround(to_camera * (pipeline.config().stereo.block_size / 2))), pipeline.camera_size()};
 }
 
 }  // namespace

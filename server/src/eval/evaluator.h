@@ -125,13 +125,14 @@ std::vector<EvaluationReport> pool_by_scenario(const std::vector<EvaluationRepor
 // The scenario a recording shows: the second word of a "synth SCENARIO seed N" source, else the folder name.
 std::string scenario_of(const capture::RecordingInfo& info, const std::filesystem::path& folder);
 
-// Where the right camera of the rectified pair sees a joint too: its true column lies at least its disparity
-// (focal * baseline / depth) plus the correlation window's half from the left image's left edge
-// (stereo::matchable_area); left of that its window in the right image leaves that image. focal_baseline_px_m 0:
-// unknown, every visible joint counts as seen by both.
+// Where the matcher can give a joint its disparity, as stereo::matchable_area: its true column lies at least its
+// disparity (focal * baseline / depth) plus the correlation window's half from the left image's left edge (left of
+// that its window in the right image leaves that image: the right camera does not see it), and half the window
+// inside the other edges. focal_baseline_px_m 0: unknown, every visible joint counts as seen by both.
 struct StereoView {
   double focal_baseline_px_m = 0.0;  // of the rectified pair, in the pixels of the ground truth
   int half_window_px = 0;
+  cv::Size image_size;  // of the ground truth's pixels
   bool sees(const capture::GroundTruthJoint& truth) const;
 };
 

@@ -1,20 +1,20 @@
 // Tracking over time (report 2.2.1, "Kalman Filter"): one OpenCV cv::KalmanFilter per joint in 3D with a
-// constant-velocity model (state x, y, z, vx, vy, vz; white acceleration noise), driven by the frame
-// timestamps. Each frame a joint's 3D measurement is tested against the prediction by its innovation
-// (Mahalanobis distance under S = H P H' + R): within the gate it corrects the track and the joint's
-// position becomes the filtered value, its pixel that value's projection (TrackState::kFiltered); beyond the gate it is
-// an outlier and the joint takes the prediction in 3D (kRejected; its pixel stays the measured one where that lies
-// within the gate of the prediction's projection, since a depth outlier is the usual cause, else it is that projection
-// too: a silhouette merged with the background above the head put the head 30 px up; after max_rejections outliers in
-// a row the track restarts at the measurement, since then the track, not the measurement, is wrong); a joint not
-// measured (occluded, e.g. a foot behind the other leg) is predicted for up to max_coast_frames (kPredicted), its pixel
-// the projection of the prediction. The measurement is kept in measured_m / measured_pixel. Confidence is scaled down
-// with the innovation and with the frames coasted; the innovation itself (over the gate) is kept in the joint for the
-// frame's quality (pose/frame_quality.h). Measurement noise is anisotropic: stereo depth (z) is far noisier than the
-// image-plane coordinates. The gated joints fade their memory in a manoeuvre (the innovations keep falling on one side:
-// the predicted covariance is scaled up while they do), and a left/right pair whose labels the side keeper swapped
-// swaps its tracks. The covariance is corrected in Joseph form, which fading cannot drive indefinite. Thread-safety:
-// not thread-safe (keeps the tracks).
+// constant-velocity model (state x, y, z, vx, vy, vz; white acceleration noise), driven by the frame timestamps.
+// Each frame a joint's 3D measurement is tested against the prediction by its innovation (Mahalanobis distance
+// under S = H P H' + R): within the gate it corrects the track and the joint's position becomes the filtered value,
+// its pixel that value's projection (TrackState::kFiltered); beyond the gate it is an outlier and the joint takes
+// the prediction in 3D (kRejected). Its pixel stays the measured one where that lies within the gate of the
+// prediction's projection, since a depth outlier is the usual cause, else it is that projection too (a silhouette
+// merged with the background above the head put the head 30 px up). After max_rejections outliers in a row the
+// track restarts at the measurement, since then the track, not the measurement, is wrong. A joint not measured
+// (occluded, e.g. a foot behind the other leg) is predicted for up to max_coast_frames (kPredicted), its pixel the
+// projection of the prediction. The measurement is kept in measured_m / measured_pixel. Confidence is scaled down
+// with the innovation and with the frames coasted; the innovation itself (over the gate) is kept in the joint for
+// the frame's quality (pose/frame_quality.h). Measurement noise is anisotropic: stereo depth (z) is far noisier
+// than the image-plane coordinates. The gated joints fade their memory in a manoeuvre (the innovations keep falling
+// on one side: the predicted covariance is scaled up while they do), and a left/right pair whose labels the side
+// keeper swapped swaps its tracks. The covariance is corrected in Joseph form, which fading cannot drive indefinite.
+// Thread-safety: not thread-safe (keeps the tracks).
 #pragma once
 
 #include <opencv2/video/tracking.hpp>

@@ -348,7 +348,7 @@ TEST(Score, DetectionWhereBothCamerasSeeLeavesOutTheLeftImagesStrip) {
     truth.push_back(truth_row(frame));
     truth.back()[Keypoint::kFootLeft].pixel = {10, 140};
   }
-  const StereoView view{30.0, 4};
+  const StereoView view{30.0, 4, kImage};
   const EvaluationReport report = score(results, truth, kImage, 5, view);
   const JointAccuracy& left = report.joints.at("foot_left");
   EXPECT_EQ(left.visible, 4);
@@ -371,16 +371,22 @@ TEST(Score, DetectionWhereBothCamerasSeeLeavesOutTheLeftImagesStrip) {
   EXPECT_EQ(pooled.joints.at("foot_right").detected_in_stereo_view, 6);
 }
 
-TEST(StereoView, WithoutTheRigEveryVisibleJointCountsAsSeenByBoth) {
+TEST(StereoView, IsWhereTheMatcherGivesADisparityAndEverywhereWithoutTheRig) {
   capture::GroundTruthJoint truth;
   truth.pixel = {0, 0};
   truth.position_m = {0, 0, 3.0};
   EXPECT_TRUE(StereoView{}.sees(truth));
-  EXPECT_FALSE((StereoView{30.0, 4}.sees(truth)));
-  truth.pixel = {14, 0};  // disparity 10 + half window 4
-  EXPECT_TRUE((StereoView{30.0, 4}.sees(truth)));
+  const StereoView rig{30.0, 4, kImage};
+  EXPECT_FALSE(rig.sees(truth));
+  truth.pixel = {14, 4};  // disparity 10 + half window 4, and half a window below the top
+  EXPECT_TRUE(rig.sees(truth));
+  truth.pixel = {316, 4};  // within half a window of the right edge
+  EXPECT_FALSE(rig.sees(truth));
+  truth.pixel = {14, 236};  // and of the bottom
+  EXPECT_FALSE(rig.sees(truth));
+  truth.pixel = {14, 4};
   truth.position_m.z = 0;  // behind the camera: no right-image column
-  EXPECT_FALSE((StereoView{30.0, 4}.sees(truth)));
+  EXPECT_FALSE(rig.sees(truth));
 }
 
 TEST(EvaluationReport, LevelInUseIsTheLevelOfMostFramesAndMerges) {
