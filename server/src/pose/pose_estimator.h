@@ -134,7 +134,8 @@ struct PoseOptions {
   // right are told: the far foot, higher in the image and overlapped by the near leg, was missed. walk-toward on seeds
   // 201-203: feet 6.62 -> 5.92 px, 240 -> 229 mm, swaps 2.3 -> 0.9 %, frames with a joint over 20 px 5.9 -> 2.3 %;
   // tour 8.1 -> 7.5 % (301-308/101/102: 6.69 -> 6.05 px, 2.7 -> 2.1 %, 2.9 -> 1.5 %; tour 7.4 -> 7.1 %). Walking away
-  // it was tried before and swapped more feet (4.1 -> 5.0 %). Both points within 0.08 or 0.16 body heights instead of
+  // it swapped more feet (walk-away 4.1 -> 5.0 %, and 5.5 % measured again on 2026-12-25: there the leg classes put the
+  // far class at the near leg's fattened edge). Both points within 0.08 or 0.16 body heights instead of
   // 0.12 left walk-toward's feet at 6.12 and 5.89 px; a far foot 0.1 instead of 0.05 from them gave 4.1 % of frames a
   // joint over 20 px instead of 2.3.
   bool far_foot_from_leg_classes = true;

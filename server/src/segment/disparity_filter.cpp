@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "segment/mask_stats.h"
+#include "segment/reused_mask.h"
 #include "stereo/matcher.h"
 
 namespace smc::segment {
@@ -17,15 +18,6 @@ constexpr int kMinPeakPx = 100;      // fewer pixels are no surface
 constexpr double kPeakSigmas = 2.5;  // the cut lies this many of the peak's deviations in front of it
 constexpr int kMinPeakMargin16 = 3;  // and at least 3/16 px
 constexpr int kPeakReach16 = 4 * kPeakWidth16;
-
-// Makes buffer an image-size zero mask again, clearing only what the previous call may have written.
-void clear(cv::Mat& buffer, const cv::Size& size, const cv::Rect& written) {
-  if (buffer.size() != size) {
-    buffer = cv::Mat::zeros(size, CV_8UC1);
-  } else if (!written.empty()) {
-    buffer(written).setTo(0);
-  }
-}
 
 // Fixed-point disparity below which a pixel lies within margin_m of the floor: height = H (d - d_floor) / d.
 struct FloorMarginRule {
@@ -166,8 +158,8 @@ const cv::Mat& DisparityFilter::filter(const cv::Mat& disparity16, const cv::Rec
   const cv::Size size = disparity16.size();
   const cv::Rect image(0, 0, size.width, size.height);
   // Zero outside what this call writes, so that the clean-up on a sub-rectangle behaves as on the whole image.
-  clear(band_, size, written_);
-  for (cv::Mat* buffer : {&eroded_, &dilated_, &cleaned_}) clear(*buffer, size, region_rect_);
+  clear_written(band_, size, written_);
+  for (cv::Mat* buffer : {&eroded_, &dilated_, &cleaned_}) clear_written(*buffer, size, region_rect_);
   written_ = window & image;
   region_rect_ = cv::Rect();
   if (written_.empty() || band.empty()) return cleaned_;

@@ -6,6 +6,7 @@
 
 #include "core/check.h"
 #include "segment/mask_stats.h"
+#include "segment/reused_mask.h"
 #include "segment/silhouette.h"
 #include "stereo/depth_lookup.h"
 #include "stereo/matcher.h"
@@ -185,11 +186,7 @@ bool Segmenter::segment_from(const Seed& seed, const cv::Mat& motion, const cv::
   const int min_area_px =
       std::max(1, static_cast<int>(std::ceil(options_.min_person_fraction * static_cast<double>(motion.total()))));
   // One image-size buffer for every frame (issue 7): select() needs it zero, so only what it last wrote is cleared.
-  if (person_mask_.size() != image_size_) {
-    person_mask_ = cv::Mat::zeros(image_size_, CV_8UC1);
-  } else if (!person_written_.empty()) {
-    person_mask_(person_written_).setTo(0);
-  }
+  clear_written(person_mask_, image_size_, person_written_);
   const cv::Mat seed_motion = seed.from_motion ? motion : cv::Mat();
   cv::Rect kept_box;
   const cv::Rect remembered = memory_.valid ? memory_.bbox : cv::Rect();
@@ -214,11 +211,7 @@ bool Segmenter::whole_body_moves(const Seed& seed, const cv::Rect& region_box) c
 }
 
 const cv::Mat& Segmenter::trimmed_to_motion(const cv::Mat& region, const cv::Rect& roi, const cv::Mat& motion) {
-  if (trimmed_.size() != image_size_) {
-    trimmed_ = cv::Mat::zeros(image_size_, CV_8UC1);
-  } else if (!trimmed_written_.empty()) {
-    trimmed_(trimmed_written_).setTo(0);
-  }
+  clear_written(trimmed_, image_size_, trimmed_written_);
   trimmed_written_ = roi;
   if (roi.empty()) return trimmed_;
   // Dilating the roi of the whole mask reads the motion just outside it too.
@@ -234,11 +227,7 @@ void Segmenter::restore_feet(const cv::Mat& disparity16, const DisparityBand& ba
     person.feet_bbox = person.bbox;
     return;
   }
-  if (feet_mask_.size() != image_size_) {
-    feet_mask_ = cv::Mat::zeros(image_size_, CV_8UC1);
-  } else if (!feet_written_.empty()) {
-    feet_mask_(feet_written_).setTo(0);
-  }
+  clear_written(feet_mask_, image_size_, feet_written_);
   person_mask_(person.bbox).copyTo(feet_mask_(person.bbox));
   person.feet_bbox = person.bbox;
   if (floor != nullptr) {

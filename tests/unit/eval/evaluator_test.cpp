@@ -6,6 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <functional>
+
 namespace smc::eval {
 namespace {
 
@@ -299,28 +301,35 @@ TEST(EvaluationReport, TableNamesTheScenarioAndTheNewColumns) {
   EXPECT_THAT(table, HasSubstr("left/right feet swapped in 0.0 % of 1 frames"));
 }
 
-// A level-4 frame with every joint of the level emitted on its true pixel: head, neck, waist and the feet.
-core::FrameResult level4_frame(std::int64_t frame) {
-  core::FrameResult r = result_frame(frame, 0.0, false);
-  core::Skeleton& s = r.people.front().skeleton;
-  s[Keypoint::kNeck] = estimate_at({100, 100});
-  s[Keypoint::kWaist] = estimate_at({100, 100});
-  return r;
+struct ScoredFrames {
+  std::vector<core::FrameResult> results;
+  std::vector<capture::GroundTruthRow> truth;
+};
+
+// Four level-4 frames with every joint of the level emitted on its true pixel (head, neck, waist and the feet), each
+// then changed by edit(frame, skeleton, truth).
+ScoredFrames level4_frames(const std::function<void(int, core::Skeleton&, capture::GroundTruthRow&)>& edit) {
+  ScoredFrames frames;
+  for (int frame = 0; frame < 4; ++frame) {
+    core::FrameResult r = result_frame(frame, 0.0, false);
+    capture::GroundTruthRow t = truth_row(frame);
+    core::Skeleton& s = r.people.front().skeleton;
+    s[Keypoint::kNeck] = estimate_at({100, 100});
+    s[Keypoint::kWaist] = estimate_at({100, 100});
+    edit(frame, s, t);
+    frames.results.push_back(r);
+    frames.truth.push_back(t);
+  }
+  return frames;
 }
 
 // Level 4 emits head, neck, waist and the feet; the knees and hands (level 6) are never emitted and must not
 // pull the lowest detection rate to 0.
 TEST(EvaluationReport, LowestDetectionRateUsesTheJointsOfTheLevelInUse) {
-  std::vector<core::FrameResult> results;
-  std::vector<capture::GroundTruthRow> truth;
-  for (int frame = 0; frame < 4; ++frame) {
-    core::FrameResult r = level4_frame(frame);
-    core::Skeleton& s = r.people.front().skeleton;
+  const ScoredFrames frames = level4_frames([](int frame, core::Skeleton& s, capture::GroundTruthRow&) {
     if (frame == 3) s[Keypoint::kFootLeft].found = false;  // detected in 3 of 4 frames
-    results.push_back(r);
-    truth.push_back(truth_row(frame));
-  }
-  const EvaluationReport report = score(results, truth, kImage, 5);
+  });
+  const EvaluationReport report = score(frames.results, frames.truth, kImage, 5);
   EXPECT_EQ(report.level_frames[4], 4);
   EXPECT_EQ(report.level_in_use(), 4);
   EXPECT_DOUBLE_EQ(report.joints.at("knee_left").detection_rate(), 0.0);
@@ -337,19 +346,13 @@ TEST(EvaluationReport, LowestDetectionRateUsesTheJointsOfTheLevelInUse) {
 // 12.6 on: the left foot at column 10 is visible to the left camera only. Missed in every frame, it pulls the
 // detection rate where visible down, not the rate where both cameras see the joint.
 TEST(Score, DetectionWhereBothCamerasSeeLeavesOutTheLeftImagesStrip) {
-  std::vector<core::FrameResult> results;
-  std::vector<capture::GroundTruthRow> truth;
-  for (int frame = 0; frame < 4; ++frame) {
-    core::FrameResult r = level4_frame(frame);
-    core::Skeleton& s = r.people.front().skeleton;
+  const ScoredFrames frames = level4_frames([](int frame, core::Skeleton& s, capture::GroundTruthRow& t) {
     s[Keypoint::kFootLeft].found = false;
     if (frame == 3) s[Keypoint::kFootRight].found = false;  // missed once where both cameras see it
-    results.push_back(r);
-    truth.push_back(truth_row(frame));
-    truth.back()[Keypoint::kFootLeft].pixel = {10, 140};
-  }
+    t[Keypoint::kFootLeft].pixel = {10, 140};
+  });
   const StereoView view{30.0, 4, kImage};
-  const EvaluationReport report = score(results, truth, kImage, 5, view);
+  const EvaluationReport report = score(frames.results, frames.truth, kImage, 5, view);
   const JointAccuracy& left = report.joints.at("foot_left");
   EXPECT_EQ(left.visible, 4);
   EXPECT_EQ(left.in_stereo_view, 0);

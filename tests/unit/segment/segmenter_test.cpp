@@ -127,16 +127,18 @@ TEST(Segmenter, FindsTheMovingRectangleAndExcludesTheFloor) {
   }
 }
 
-// FramePipeline holds the first frame until the second's difference shows where its mover was: the first
-// segment() after a reset then reads the mover's disparity from its own frame.
+// The disparity of a surface behind_m behind the person (Scene::kPersonPx).
+double disparity_behind_the_person(double behind_m) {
+  const double focal_baseline_px_m = test::kFocalPx * test::kBaselineM;
+  return focal_baseline_px_m / (focal_baseline_px_m / Scene::kPersonPx + behind_m);
+}
+
 TEST(Segmenter, NearTheWallTheSilhouetteKeepsToTheMotionNotTheWallsFattenedDisparity) {
   // Report 5.1: the wall 0.4 m behind the person lies in the person's band, and the SAD window spreads the
   // person's disparity 8 px over it on either side, above the wall's foot. The band is cut before the wall, but
   // the fattened strips stay at the person's disparity; the motion, one frame behind (eq. 2.8: the mover where it
   // was in frame n-1, here 4 px to the right), grown by half the SAD window, leaves the left strip out.
-  const double wall_px =
-      test::kFocalPx * test::kBaselineM / (test::kFocalPx * test::kBaselineM / Scene::kPersonPx + 0.4);
-  const Scene scene(wall_px, 8);
+  const Scene scene(disparity_behind_the_person(0.4), 8);
   for (const bool trim : {false, true}) {
     SCOPED_TRACE(trim);
     SegmentOptions options;
@@ -154,6 +156,8 @@ TEST(Segmenter, NearTheWallTheSilhouetteKeepsToTheMotionNotTheWallsFattenedDispa
   }
 }
 
+// FramePipeline holds the first frame until the second's difference shows where its mover was: the first
+// segment() after a reset then reads the mover's disparity from its own frame.
 TEST(Segmenter, TheFirstFrameIsSegmentedOnceTheNextFrameShowsTheMotion) {
   const Scene scene;
   DoubleFrameDifference difference(SegmentOptions{}.difference_threshold);
@@ -244,9 +248,7 @@ TEST(Segmenter, SegmentsTheWholeBodyWhenOnlyAnArmMoves) {
 
 TEST(Segmenter, NearTheWallAWavingArmStillKeepsTheWholeBody) {
   // Only the arm moves: the motion cannot bound the silhouette, and the disparity filter alone keeps the body.
-  const double wall_px =
-      test::kFocalPx * test::kBaselineM / (test::kFocalPx * test::kBaselineM / Scene::kPersonPx + 0.4);
-  const Scene scene(wall_px);
+  const Scene scene(disparity_behind_the_person(0.4));
   MotionSegmenter segmenter(SegmentOptions{}, scene.geometry());
   int x = 60;
   for (int frame = 0; frame < 5; ++frame, x += 4) segmenter.segment(scene.left(x), scene.disparity(x));
