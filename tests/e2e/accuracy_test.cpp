@@ -100,7 +100,11 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // swap: target 0.03; measured 0.048; outliers: target 0.01; measured 0.155. Head (2.11), neck (2.19), knees
       // (5.90), shoulders (3.05), detection (0.951) and speed (0.021) are met. Before, with the wall in the floor's
       // fit: waist 13.90 px, mm_core 217, detection 0.786, outliers 0.863.
-      {"near-wall", {2.9, 2.7, 4.5, 4.5, 9.5, 9.6, 6.0, 5.0, 11.2, 73.0, 158.0, 0.055, 0.95, 0.17, 0.05}},
+      // (2026-12-25, the wall's rows left out of the floor's fit as well, drop_frontal_surface: waist 4.06 -> 3.13,
+      // hips 4.08 -> 3.16, feet 8.93 -> 6.63, feet_lr 9.09 -> 6.93, hands 10.50 -> 9.21, mm_core 68 -> 55, mm_feet
+      // 148 -> 119, swap 0.048 -> 0.012, detection 0.951 -> 0.990, outliers 0.155 -> 0.101: all met but the waist,
+      // mm_feet and outliers.)
+      {"near-wall", {2.9, 2.7, 3.4, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 128.0, 0.03, 0.95, 0.11, 0.05}},
   };
   return bounds;
 }

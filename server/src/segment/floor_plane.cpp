@@ -25,12 +25,13 @@ constexpr double kMinInlierRatio = 0.35;
 constexpr double kMinSlope = 0.005;  // d grows downward on a floor below the camera (b > 0); walls have b ~ 0
 // A surface facing the camera that holds this share of the samples within the inlier band of one disparity is not
 // the floor, whose disparity grows down the rows by b = baseline / camera height px a row: the band spans
-// 2 * kInlierPx / b rows, a tenth of the lower part with the synthetic rig (0.12 m, 1.3 m high); a floor reaches this
+// 2 * kInlierPx / b rows, a tenth of the lower part with the synthetic rig (0.12 m, 1.2 m high); a floor reaches this
 // share only from 32 baselines up in a 4:3 image, 24 in a 16:9 one (the band scales with the width, the lower part
 // with the height), and then only that slice of it is dropped, the rest still fitted. It is a wall close behind the
 // person (report 5.1), which fills the lower part above the floor: a plane through the wall and the floor's far end
 // held more inliers than the floor itself, and removed the person's legs as floor (near-wall's fit put the
-// camera 2.9-4.1 m high instead of 1.3). Its samples are dropped before the fit.
+// camera 2.9-4.1 m high instead of 1.2). Its samples are dropped before the fit, and with them every sample of the
+// rows it fills (frontal_rows).
 constexpr double kFrontalSurfaceShare = 0.3;
 constexpr double kMinCameraHeightM = 0.2, kMaxCameraHeightM = 10.0;
 // Weight of a new fit against the model: the camera does not move, and one fit's floor scatters by 0.06-0.15
@@ -53,9 +54,32 @@ double residual(const cv::Vec3d& plane, const cv::Point3f& s) {
   return std::abs(plane[0] * s.x + plane[1] * s.y + plane[2] - s.z);
 }
 
+// The rows (v, ascending) whose median disparity lies within half_band_px of centre_px: the rows a surface facing
+// the camera at that disparity fills. by_row: scratch for the samples sorted by row.
+std::vector<float> frontal_rows(const std::vector<cv::Point3f>& samples, float centre_px, double half_band_px,
+                                std::vector<cv::Point3f>& by_row) {
+  by_row = samples;
+  std::sort(by_row.begin(), by_row.end(),
+            [](const cv::Point3f& p, const cv::Point3f& q) { return p.y < q.y || (p.y == q.y && p.z < q.z); });
+  std::vector<float> rows;
+  for (auto first = by_row.begin(); first != by_row.end();) {
+    const float row = first->y;
+    const auto last = std::find_if(first, by_row.end(), [row](const cv::Point3f& s) { return s.y != row; });
+    const float median_px = (first + (last - first) / 2)->z;
+    if (std::abs(median_px - centre_px) <= half_band_px) rows.push_back(row);
+    first = last;
+  }
+  return rows;
+}
+
 // Drops the samples of a surface facing the camera (kFrontalSurfaceShare of them within half_band_px of one
-// disparity), if there is one. sorted: scratch for the samples' disparities.
-void drop_frontal_surface(std::vector<cv::Point3f>& samples, double half_band_px, std::vector<float>& sorted) {
+// disparity), if there is one: those within the band, and every sample of the rows the surface fills, since SAD
+// scatters a wall's disparities beyond the band (28 % of them on near-wall-203's first frame, most of those below
+// it). Left in, they tilted the fit: near-wall's refits put the camera 1.26-1.68 m high, against 1.20-1.35 on the
+// other scenarios (the rig's is 1.2); without them 1.04-1.51 on the first fit, 1.16-1.37 after it.
+// sorted, by_row: scratch.
+void drop_frontal_surface(std::vector<cv::Point3f>& samples, double half_band_px, std::vector<float>& sorted,
+                          std::vector<cv::Point3f>& by_row) {
   sorted.clear();
   for (const cv::Point3f& s : samples) sorted.push_back(s.z);
   std::sort(sorted.begin(), sorted.end());
@@ -70,7 +94,10 @@ void drop_frontal_surface(std::vector<cv::Point3f>& samples, double half_band_px
     }
   }
   if (static_cast<double>(most) < kFrontalSurfaceShare * static_cast<double>(samples.size())) return;
-  std::erase_if(samples, [&](const cv::Point3f& s) { return std::abs(s.z - centre_px) <= half_band_px; });
+  const std::vector<float> rows = frontal_rows(samples, centre_px, half_band_px, by_row);
+  std::erase_if(samples, [&](const cv::Point3f& s) {
+    return std::abs(s.z - centre_px) <= half_band_px || std::binary_search(rows.begin(), rows.end(), s.y);
+  });
 }
 
 // Least squares d = a u + b v + c over the samples within inlier_px of `plane`.
@@ -197,7 +224,7 @@ bool FloorPlane::fit(const cv::Mat& disparity16, cv::Vec3d& plane, double& noise
     samples_.resize(kept);
   }
 
-  drop_frontal_surface(samples_, inlier_px, residuals_);
+  drop_frontal_surface(samples_, inlier_px, residuals_, by_row_);
   if (samples_.size() < kMinSamples) return false;
   cv::RNG rng(kRansacSeed);  // fixed seed: the same frame always gives the same plane
   const int n = static_cast<int>(samples_.size());

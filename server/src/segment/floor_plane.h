@@ -4,9 +4,9 @@
 // fixed-seed generator over a subsample of the valid disparities in the lower part of the image, refreshed
 // every few frames and smoothed; rejected unless it slopes like a floor seen from above. A surface facing the
 // camera that holds a large share of the samples at one disparity (a wall close behind the person, report 5.1) is
-// left out of the fit first: with it, a plane through the wall and the floor's far end won. The fit also measures
-// the disparity noise of the floor (SAD on a slanted, textured floor scatters by several tenths of a pixel),
-// so that the floor can be removed with a margin that covers it.
+// left out of the fit first, with the rows it fills: with it, a plane through the wall and the floor's far end
+// won. The fit also measures the disparity noise of the floor (SAD on a slanted, textured floor scatters by
+// several tenths of a pixel), so that the floor can be removed with a margin that covers it.
 // Thread-safety: not thread-safe (keeps the model and sample buffers).
 #pragma once
 
@@ -67,6 +67,7 @@ class FloorPlane {
   double noise_px_ = 0;
   std::vector<cv::Point3f> samples_;  // (u, v, d) reused between fits
   std::vector<float> residuals_;
+  std::vector<cv::Point3f> by_row_;  // drop_frontal_surface's scratch
 };
 
 }  // namespace smc::segment

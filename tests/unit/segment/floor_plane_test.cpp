@@ -120,6 +120,26 @@ TEST(FloorPlane, AWallCloseBehindThePersonIsLeftOutOfTheFloor) {
   EXPECT_LT(floor.disparity_at(160, g.cy + 40), wall_px - 1.5);
 }
 
+// SAD does not give a wall one disparity: on near-wall's first frame (seed 203) a sixth of the wall's samples lay
+// 0.5-1 px below the band of its peak. Left in the fit, those samples had tilted it.
+TEST(FloorPlane, AWallIsLeftOutWithTheRowsItFillsBeyondTheBandOfItsPeak) {
+  const stereo::RectifiedGeometry g = test::make_geometry();
+  const double wall_px = g.baseline_m * 65.0 / kCameraHeightM;
+  cv::Mat d = near_wall_scene(g, wall_px, 0.6);
+  cv::RNG rng(5);
+  const short wall = test::to_fixed(wall_px), below_band = test::to_fixed(wall_px - 0.75);
+  for (int v = 0; v < d.rows; ++v) {
+    for (int u = 0; u < d.cols; ++u) {
+      short& px = d.at<short>(v, u);
+      if (px == wall && rng.uniform(0.0, 1.0) < 1.0 / 6.0) px = below_band;
+    }
+  }
+  FloorPlane floor;
+  ASSERT_TRUE(floor.update(d, g, cv::Rect(), 10));
+  EXPECT_NEAR(floor.camera_height_m(), kCameraHeightM, 0.06);  // 1.41 m with them
+  EXPECT_NEAR(floor.disparity_at(160, g.cy + 100), g.baseline_m * 100.0 / kCameraHeightM, 0.1);
+}
+
 TEST(FloorPlane, KeepsItsModelBetweenRefreshes) {
   const stereo::RectifiedGeometry g = test::make_geometry();
   FloorPlane floor;
