@@ -13,11 +13,15 @@ namespace smc::segment {
 namespace {
 
 constexpr double kMinNearDepthM = 0.1;
-constexpr int kPeakWidth16 = 8;      // a background surface's disparities lie within 0.5 px (SAD noise)
+// At 320 px wide (FloorPlane::disparity_tolerance_scale): a background surface's disparities lie within 0.5 px
+// (SAD noise), and the cut at least 3/16 px in front of their peak. Both grow with the image's width, as the
+// disparities and their scatter do: unscaled, a wall close behind the person at 640x480 spread its disparities over
+// twice the run, no run held the peak's share, and the band kept the wall (near-wall-201: the waist 105 px off).
+constexpr int kPeakWidth16 = 8;
 constexpr int kMinPeakPx = 100;      // fewer pixels are no surface
 constexpr double kPeakSigmas = 2.5;  // the cut lies this many of the peak's deviations in front of it
-constexpr int kMinPeakMargin16 = 3;  // and at least 3/16 px
-constexpr int kPeakReach16 = 4 * kPeakWidth16;
+constexpr int kMinPeakMargin16 = 3;
+constexpr int kPeakReachWidths = 4;  // the histogram reaches this many runs below the band
 
 // Fixed-point disparity below which a pixel lies within margin_m of the floor: height = H (d - d_floor) / d.
 struct FloorMarginRule {
@@ -103,11 +107,14 @@ DisparityBand cut_before_background(const DisparityBand& band, double person_px,
                                     std::vector<int>& histogram) {
   const cv::Rect area = window & cv::Rect(0, 0, disparity16.cols, disparity16.rows);
   if (band.empty() || area.empty() || !(person_px > 0)) return band;
+  const double tolerance_scale = FloorPlane::disparity_tolerance_scale(disparity16.size());
+  const int peak_width16 = static_cast<int>(std::lround(kPeakWidth16 * tolerance_scale));
+  const double min_margin16 = kMinPeakMargin16 * tolerance_scale;
   const double person16 = person_px * stereo::kDisparityScale;
   const double gap_px = geometry.disparity_at_depth(geometry.depth_at_disparity(person_px) + kMinBackgroundGapM);
   const int top16 = std::min(band.high16 + 1, static_cast<int>(std::floor(gap_px * stereo::kDisparityScale)));
   // The histogram reaches below the band, so that a surface just beyond it is measured whole.
-  const int low16 = std::max(1, band.low16 - kPeakReach16);
+  const int low16 = std::max(1, band.low16 - kPeakReachWidths * peak_width16);
   if (top16 <= band.low16) return band;
   histogram.assign(static_cast<std::size_t>(top16 - low16), 0);
   const double band_low_px = static_cast<double>(band.low16) / stereo::kDisparityScale;
@@ -122,20 +129,20 @@ DisparityBand cut_before_background(const DisparityBand& band, double person_px,
       if (d_row[u] >= low16 && d_row[u] < top16) ++histogram[static_cast<std::size_t>(d_row[u] - low16)];
     }
   }
-  // The densest kPeakWidth16 run of bins.
+  // The densest run of peak_width16 bins.
   const int bins = static_cast<int>(histogram.size());
   int best_sum = 0, best_start = 0, sum = 0;
   for (int i = 0; i < bins; ++i) {
     sum += histogram[static_cast<std::size_t>(i)];
-    if (i >= kPeakWidth16) sum -= histogram[static_cast<std::size_t>(i - kPeakWidth16)];
+    if (i >= peak_width16) sum -= histogram[static_cast<std::size_t>(i - peak_width16)];
     if (sum > best_sum) {
       best_sum = sum;
-      best_start = std::max(0, i - kPeakWidth16 + 1);
+      best_start = std::max(0, i - peak_width16 + 1);
     }
   }
   if (best_sum < kMinPeakPx || best_sum < min_peak_fraction * total) return band;
   double mean = 0, square = 0;
-  for (int i = best_start; i < std::min(bins, best_start + kPeakWidth16); ++i) {
+  for (int i = best_start; i < std::min(bins, best_start + peak_width16); ++i) {
     const double n = histogram[static_cast<std::size_t>(i)];
     mean += n * i;
     square += n * i * i;
@@ -143,7 +150,7 @@ DisparityBand cut_before_background(const DisparityBand& band, double person_px,
   mean /= best_sum;
   const double sigma = std::sqrt(std::max(0.0, square / best_sum - mean * mean));
   const double peak16 = low16 + mean;
-  const double margin16 = std::max<double>(kMinPeakMargin16, kPeakSigmas * sigma);
+  const double margin16 = std::max(min_margin16, kPeakSigmas * sigma);
   const double halfway16 = 0.5 * (peak16 + person16);
   DisparityBand cut = band;
   cut.low16 = std::max(band.low16, static_cast<int>(std::ceil(std::min(peak16 + margin16, halfway16))));

@@ -144,6 +144,31 @@ TEST(BackgroundCut, MovesTheBandsFarEndInFrontOfANearWall) {
   EXPECT_EQ(cv::countNonZero(region), person.area());
 }
 
+// The same scene at twice the size: the disparities and their SAD scatter double (here a wall's 0.7 px at 320x240,
+// 1.4 px at 640x480). The peak's run and the cut's margin scale with them; unscaled, no 0.5 px run held the wall's
+// share at 640x480 and the band kept the wall (near-wall: the waist 105 px off, detection 19 %).
+TEST(BackgroundCut, CutsTheWallAlikeAtEverySize) {
+  for (const int scale : {1, 2}) {
+    SCOPED_TRACE(scale);
+    const stereo::RectifiedGeometry g = test::make_geometry({320 * scale, 240 * scale}, test::kFocalPx * scale);
+    const double person_px = 8.0 * scale;
+    const double wall_px = g.disparity_at_depth(g.depth_at_disparity(person_px) + 0.5);
+    cv::Mat d(g.image_size, CV_16SC1);
+    cv::RNG rng(3);
+    for (int v = 0; v < d.rows; ++v) {
+      for (int u = 0; u < d.cols; ++u) d.at<short>(v, u) = test::to_fixed(wall_px + rng.gaussian(0.7 * scale));
+    }
+    const cv::Rect person(140 * scale, 60 * scale, 40 * scale, 120 * scale);
+    d(person).setTo(test::to_fixed(person_px));
+    const DisparityBand band = band_around(person_px, 0.6, g);
+    std::vector<int> histogram;
+    const cv::Rect window(80 * scale, 20 * scale, 160 * scale, 200 * scale);
+    const DisparityBand cut = cut_before_background(band, person_px, d, window, person, nullptr, g, 0.15, histogram);
+    EXPECT_FALSE(cut.contains(test::to_fixed(wall_px)));
+    EXPECT_TRUE(cut.contains(test::to_fixed(person_px)));
+  }
+}
+
 TEST(BackgroundCut, KeepsTheBandWhenTheBackgroundIsFarOrNearTheSameDepth) {
   const stereo::RectifiedGeometry g = test::make_geometry();
   const double person_px = 8.0;
