@@ -146,7 +146,7 @@ TEST(BackgroundCut, MovesTheBandsFarEndInFrontOfANearWall) {
 
 // The same scene at twice the size: the disparities and their SAD scatter double (here a wall's 0.7 px at 320x240,
 // 1.4 px at 640x480). The peak's run and the cut's margin scale with them; unscaled, no 0.5 px run held the wall's
-// share at 640x480 and the band kept the wall (near-wall: the waist 105 px off, detection 19 %).
+// share at 640x480 and the band kept the wall (near-wall-201 at 640x480: the waist 105 px off, detection 19 %).
 TEST(BackgroundCut, CutsTheWallAlikeAtEverySize) {
   for (const int scale : {1, 2}) {
     SCOPED_TRACE(scale);

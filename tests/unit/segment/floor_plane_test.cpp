@@ -121,7 +121,7 @@ TEST(FloorPlane, AWallCloseBehindThePersonIsLeftOutOfTheFloor) {
 }
 
 // SAD does not give a wall one disparity: on near-wall's first frame (seed 203) a sixth of the wall's samples lay
-// 0.5-1 px below the band of its peak. Left in the fit, those samples had tilted it.
+// 0.5-1 px below its peak, outside the band around it. Left in the fit, those samples had tilted it.
 TEST(FloorPlane, AWallIsLeftOutWithTheRowsItFillsBeyondTheBandOfItsPeak) {
   const stereo::RectifiedGeometry g = test::make_geometry();
   const double wall_px = g.baseline_m * 65.0 / kCameraHeightM;
