@@ -75,8 +75,8 @@ std::vector<float> frontal_rows(const std::vector<cv::Point3f>& samples, float c
 // Drops the samples of a surface facing the camera (kFrontalSurfaceShare of them within half_band_px of one
 // disparity), if there is one: those within the band, and every sample of the rows the surface fills, since SAD
 // scatters a wall's disparities beyond the band (28 % of them on near-wall-203's first frame, most of those below
-// it). Left in, they tilted the fit: near-wall's refits put the camera 1.26-1.68 m high, against 1.20-1.35 on the
-// other scenarios (the rig's is 1.2); without them 1.04-1.51 on the first fit, 1.16-1.37 after it.
+// it). Left in, they tilted the fit: near-wall's refits put the camera 1.26-1.68 m high, against 1.20-1.35 on three
+// recordings of other scenarios (the rig's is 1.2); without them 1.04-1.51 on the first fit, 1.16-1.41 after it.
 // sorted, by_row: scratch.
 void drop_frontal_surface(std::vector<cv::Point3f>& samples, double half_band_px, std::vector<float>& sorted,
                           std::vector<cv::Point3f>& by_row) {
