@@ -2,6 +2,7 @@
 // session's start, stop() drains and finishes, a crash (no stop) leaves committed frames intact.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <thread>
 
 #include "store/session_recorder.h"
@@ -48,15 +49,19 @@ TEST(SessionRecorder, CommitsWithinTheFlushIntervalWithoutStop) {
   SessionRecorder recorder(store, {std::chrono::milliseconds(100), 600});
   const SessionInfo session = recorder.start({"live", "", "", ""});
   for (std::int64_t i = 0; i < 10; ++i) recorder.add(shared_frame(i));
-  // Another connection sees the frames once the writer committed them, without any stop or flush call.
+  // Another connection sees the frames once the writer committed them, without any stop or flush call. The writer
+  // counts the batch just after its commit, which that connection can see first (it did under the sanitizers), so
+  // both are waited for.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
   std::int64_t frames = 0;
-  while (std::chrono::steady_clock::now() < deadline && frames < 10) {
+  std::uint64_t batches = 0;
+  while (std::chrono::steady_clock::now() < deadline && (frames < 10 || batches < 1)) {
     frames = store.get(session.id)->frames;
-    if (frames < 10) std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling the observer only
+    batches = recorder.counters().batches;
+    if (frames < 10 || batches < 1) std::this_thread::sleep_for(std::chrono::milliseconds(20));  // polling only
   }
   EXPECT_EQ(frames, 10);
-  EXPECT_GE(recorder.counters().batches, 1u);
+  EXPECT_GE(batches, 1u);
 }
 
 TEST(SessionRecorder, BatchesManyFramesPerTransaction) {
