@@ -116,18 +116,25 @@ TEST(RestoreFloorContact, GivesTheLegsBackTheirLowestRowsButNotTheFloorBetweenTh
   EXPECT_EQ(cv::countNonZero(added), 0) << "nothing outside the person";
 }
 
+// A wall filling the image at wall_px, its SAD disparities scattered by wall_noise_px, and a person block in front.
+cv::Mat person_before_wall(const cv::Size& size, double person_px, const cv::Rect& person, double wall_px,
+                           double wall_noise_px) {
+  cv::Mat d(size, CV_16SC1);
+  cv::RNG rng(3);
+  for (int v = 0; v < d.rows; ++v) {
+    for (int u = 0; u < d.cols; ++u) d.at<short>(v, u) = test::to_fixed(wall_px + rng.gaussian(wall_noise_px));
+  }
+  d(person).setTo(test::to_fixed(person_px));
+  return d;
+}
+
 // Report 5.1: a wall 0.5 m behind the person lies in the band (+- 0.6 m) and would join the silhouette.
 TEST(BackgroundCut, MovesTheBandsFarEndInFrontOfANearWall) {
   const stereo::RectifiedGeometry g = test::make_geometry();
   const double person_px = 8.0;
   const double wall_px = g.disparity_at_depth(g.depth_at_disparity(person_px) + 0.5);
-  cv::Mat d = test::constant_disparity(g.image_size, wall_px);
-  cv::RNG rng(3);
-  for (int v = 0; v < d.rows; ++v) {
-    for (int u = 0; u < d.cols; ++u) d.at<short>(v, u) = test::to_fixed(wall_px + rng.gaussian(0.1));
-  }
   const cv::Rect person(140, 60, 40, 120);
-  d(person).setTo(test::to_fixed(person_px));
+  const cv::Mat d = person_before_wall(g.image_size, person_px, person, wall_px, 0.1);
   const DisparityBand band = band_around(person_px, 0.6, g);
   ASSERT_TRUE(band.contains(test::to_fixed(wall_px)));
   std::vector<int> histogram;
@@ -153,13 +160,8 @@ TEST(BackgroundCut, CutsTheWallAlikeAtEverySize) {
     const stereo::RectifiedGeometry g = test::make_geometry({320 * scale, 240 * scale}, test::kFocalPx * scale);
     const double person_px = 8.0 * scale;
     const double wall_px = g.disparity_at_depth(g.depth_at_disparity(person_px) + 0.5);
-    cv::Mat d(g.image_size, CV_16SC1);
-    cv::RNG rng(3);
-    for (int v = 0; v < d.rows; ++v) {
-      for (int u = 0; u < d.cols; ++u) d.at<short>(v, u) = test::to_fixed(wall_px + rng.gaussian(0.7 * scale));
-    }
     const cv::Rect person(140 * scale, 60 * scale, 40 * scale, 120 * scale);
-    d(person).setTo(test::to_fixed(person_px));
+    const cv::Mat d = person_before_wall(g.image_size, person_px, person, wall_px, 0.7 * scale);
     const DisparityBand band = band_around(person_px, 0.6, g);
     std::vector<int> histogram;
     const cv::Rect window(80 * scale, 20 * scale, 160 * scale, 200 * scale);
