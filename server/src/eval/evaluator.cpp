@@ -141,10 +141,14 @@ void score_swap(EvaluationReport& report, const core::Skeleton& skeleton, const 
   const auto& true_right = truth_of(row, Keypoint::kFootRight);
   if (!left.found || !right.found) return;
   if (!inside(true_left.pixel, image_size) || !inside(true_right.pixel, image_size)) return;
-  ++report.left_right_frames;
   const double straight = pixel_distance(left, true_left) + pixel_distance(right, true_right);
   const double swapped = pixel_distance(left, true_right) + pixel_distance(right, true_left);
-  if (swapped < straight) ++report.left_right_swaps;
+  const bool is_swap = swapped < straight;
+  ++report.left_right_frames;
+  if (is_swap) ++report.left_right_swaps;
+  SwapCount& band = report.left_right_by_depth[depth_band_m(0.5 * (true_left.position_m.z + true_right.position_m.z))];
+  ++band.frames;
+  if (is_swap) ++band.swaps;
 }
 
 nlohmann::json accuracy_json(const JointAccuracy& a) {
@@ -254,6 +258,7 @@ void EvaluationReport::merge(const EvaluationReport& other) {
   for (const auto& [name, accuracy] : other.any_side) any_side[name].merge(accuracy);
   left_right_frames += other.left_right_frames;
   left_right_swaps += other.left_right_swaps;
+  for (const auto& [band, count] : other.left_right_by_depth) left_right_by_depth[band].merge(count);
   frames_with_outlier += other.frames_with_outlier;
   for (std::size_t i = 0; i < level_frames.size(); ++i) level_frames[i] += other.level_frames[i];
   speed_error_mps.merge(other.speed_error_mps);
@@ -465,6 +470,10 @@ nlohmann::json EvaluationReport::to_json() const {
   nlohmann::json joints_json = nlohmann::json::object();
   for (const auto& [name, accuracy] : joints) joints_json[name] = accuracy_json(accuracy);
   for (const auto& [name, accuracy] : any_side) joints_json[name] = accuracy_json(accuracy);
+  nlohmann::json swaps_by_depth = nlohmann::json::object();
+  for (const auto& [band, count] : left_right_by_depth) {
+    swaps_by_depth[std::to_string(band)] = {{"rate", count.rate()}, {"frames", count.frames}};
+  }
   return {{"recording", recording},
           {"source", source},
           {"scenario", scenario},
@@ -475,6 +484,7 @@ nlohmann::json EvaluationReport::to_json() const {
           {"left_right_swap_rate", left_right_swap_rate()},
           {"left_right_frames", left_right_frames},
           {"left_right_swaps", left_right_swaps},
+          {"left_right_swap_rate_by_depth", std::move(swaps_by_depth)},
           {"frames_with_joint_over_20px", frames_with_outlier},
           {"model_level_frames", level_frames},
           {"model_level", level_in_use()},
@@ -505,9 +515,11 @@ std::string EvaluationReport::depth_table() const {
     for (const auto& [band, stats] : accuracy->position_error_by_depth) bands.insert(band);
   }
   if (bands.empty()) return "";
+  for (const auto& [band, count] : left_right_by_depth) bands.insert(band);
   std::ostringstream out;
   char cell[64];
-  out << "3D error by the joint's true distance from the camera (mean mm, frames in brackets):\n";
+  out << "3D error by the joint's true distance from the camera (mean mm, frames in brackets), and the feet's "
+         "left/right swap rate by their mean distance:\n";
   std::snprintf(cell, sizeof cell, "%-16s", "Significant point");
   out << cell;
   for (const int band : bands) {
@@ -530,6 +542,20 @@ std::string EvaluationReport::depth_table() const {
     }
     out << "\n";
   }
+  if (left_right_by_depth.empty()) return out.str();
+  std::snprintf(cell, sizeof cell, "%-16s", "Feet swapped %");
+  out << cell;
+  for (const int band : bands) {
+    const auto found = left_right_by_depth.find(band);
+    if (found == left_right_by_depth.end()) {
+      std::snprintf(cell, sizeof cell, " %12s", "-");
+    } else {
+      std::snprintf(cell, sizeof cell, " %5.1f (%4lld)", 100.0 * found->second.rate(),
+                    static_cast<long long>(found->second.frames));
+    }
+    out << cell;
+  }
+  out << "\n";
   return out.str();
 }
 

@@ -3,9 +3,9 @@
 // fraction of the person's height in the image, the mean 3D error in millimetres (also by the joint's true distance
 // from the camera, in bands a metre wide: stereo's depth error grows with the square of it), the detection rate where
 // the joint is visible, and the frames where it was emitted more than 20 px off; the rows that ignore left/right for
-// hips and feet (the report's "Hip 1*, Hip 2*, Foot 1*, Foot 2*"); the left/right swap rate of the feet; and the
-// error of the centre-of-mass speed against the ground-truth waist speed over the same window. Reports of
-// several recordings merge (pooled statistics), so one table per scenario can be made from several seeds.
+// hips and feet (the report's "Hip 1*, Hip 2*, Foot 1*, Foot 2*"); the left/right swap rate of the feet (also by
+// distance); and the error of the centre-of-mass speed against the ground-truth waist speed over the same window.
+// Reports of several recordings merge (pooled statistics), so one table per scenario can be made from several seeds.
 // Thread-safety: stateless functions; an EvaluationReport is a value.
 #pragma once
 
@@ -74,6 +74,17 @@ struct JointAccuracy {
   void merge(const JointAccuracy& other);
 };
 
+// Frames where both feet were compared with the truth, and those of them where the labels were swapped.
+struct SwapCount {
+  std::int64_t frames = 0;
+  std::int64_t swaps = 0;
+  double rate() const { return frames > 0 ? static_cast<double>(swaps) / frames : 0.0; }
+  void merge(const SwapCount& other) {
+    frames += other.frames;
+    swaps += other.swaps;
+  }
+};
+
 struct EvaluationReport {
   std::string recording;        // folder, when scored from a recording
   std::string source;           // recording.json "source" ("synth walk-left-right seed 1")
@@ -87,6 +98,9 @@ struct EvaluationReport {
   // the fraction where the labelled feet lie closer (sum of pixel distances) to the swapped truth.
   std::int64_t left_right_frames = 0;
   std::int64_t left_right_swaps = 0;
+  // The same frames by the true feet's mean depth, keyed as position_error_by_depth: telling the feet apart gets
+  // harder with the distance, as their depth difference and image separation shrink.
+  std::map<int, SwapCount> left_right_by_depth;
   // Frames where at least one emitted joint (of the 13 named ones, as labelled) lay more than kOutlierPx off.
   std::int64_t frames_with_outlier = 0;
   // Frames of person 0 by the model level it was emitted at (index 0: no person).
@@ -111,7 +125,8 @@ struct EvaluationReport {
   void merge(const EvaluationReport& other);
   nlohmann::json to_json() const;
   std::string to_table() const;
-  // The trunk's and the feet's 3D error by distance band (part of to_table); empty when nothing had depth.
+  // The trunk's and the feet's 3D error and the feet's swap rate by distance band (part of to_table); empty when
+  // nothing had depth.
   std::string depth_table() const;
 };
 

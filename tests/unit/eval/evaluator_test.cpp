@@ -235,6 +235,41 @@ TEST(Score, The3dErrorIsAlsoKeptByTheJointsTrueDepth) {
   EXPECT_EQ(pooled.at(3).count(), 2);
 }
 
+TEST(Score, TheSwapRateIsAlsoKeptByTheFeetsTrueDepth) {
+  // Frames 0-2 at 3.5 m (the 4 m band), 3-4 at 5.4 m (the 5 m band); frames 1 and 3 and 4 swapped.
+  std::vector<core::FrameResult> results;
+  std::vector<capture::GroundTruthRow> truth;
+  for (int i = 0; i < 5; ++i) {
+    const double depth_m = i < 3 ? 0.0 : 1.9;
+    results.push_back(result_frame(i, 0.0, i == 1 || i >= 3));
+    for (core::KeypointEstimate& joint : results.back().people[0].skeleton.points) joint.position_m.z += depth_m;
+    truth.push_back(truth_at_depth(i, depth_m));
+  }
+  // The band is the feet's mean depth: one foot at 4.4 m and the other at 6.4 m average 5.4 m.
+  truth[4][Keypoint::kFootLeft].position_m.z = 4.4;
+  truth[4][Keypoint::kFootRight].position_m.z = 6.4;
+  EvaluationReport report = score(results, truth, kImage, 5);
+  ASSERT_EQ(report.left_right_by_depth.size(), 2u);
+  EXPECT_EQ(report.left_right_by_depth.at(4).frames, 3);
+  EXPECT_EQ(report.left_right_by_depth.at(4).swaps, 1);
+  EXPECT_EQ(report.left_right_by_depth.at(5).frames, 2);
+  EXPECT_DOUBLE_EQ(report.left_right_by_depth.at(5).rate(), 1.0);
+  EXPECT_DOUBLE_EQ(report.left_right_swap_rate(), 0.6);  // the bands add up to the whole
+
+  const nlohmann::json j = report.to_json()["left_right_swap_rate_by_depth"];
+  EXPECT_NEAR(j["4"]["rate"].get<double>(), 1.0 / 3.0, 1e-12);
+  EXPECT_EQ(j["4"]["frames"].get<int>(), 3);
+  EXPECT_DOUBLE_EQ(j["5"]["rate"].get<double>(), 1.0);
+  EXPECT_FALSE(j.contains("3"));
+  EXPECT_THAT(report.to_table(), HasSubstr("Feet swapped %    33.3 (   3) 100.0 (   2)"));
+
+  // Pooling merges band by band.
+  report.merge(score({result_frame(0, 0.0, false)}, {truth_row(0)}, kImage, 5));
+  EXPECT_EQ(report.left_right_by_depth.at(4).frames, 4);
+  EXPECT_EQ(report.left_right_by_depth.at(4).swaps, 1);
+  EXPECT_EQ(report.left_right_by_depth.at(5).frames, 2);
+}
+
 TEST(EvaluationReport, AReportWithoutFramesStillPrintsItsTables) {
   const EvaluationReport report = score({}, {}, kImage, 5);
   EXPECT_THAT(report.to_table(), HasSubstr("frames 0, with a person 0"));
