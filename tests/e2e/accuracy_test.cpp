@@ -65,19 +65,22 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // 70.)
       // (2026-12-25, the far foot from the far leg's class, pose.far_foot_from_leg_classes: feet 7.01 -> 6.25 px, now
       // met; mm_feet 243 -> 234; outliers 0.048 -> 0.014.)
-      {"walk-toward", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 72.0, 245.0, 0.03, 0.95, 0.02, 0.07}},
+      // (2026-12-25, a classed foot pushed by half the leg's offsets, pose.leg_class_offset_share: mm_feet 234 -> 228.)
+      {"walk-toward", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 72.0, 232.0, 0.03, 0.95, 0.02, 0.07}},
       // walk-away (on 2026-12-22) head: issue 6 target 2.9; measured 3.90; neck: issue 6 target 2.7; measured 2.86;
       // mm_core: issue 6 target 60.0; measured 88.6; mm_feet: issue 6 target 90.0; measured 237.3; swap: issue 6 target
       // 0.03; measured 0.076; outliers: issue 6 target 0.01; measured 0.130. (mm_core 79.8 on 2026-12-24, the head's
       // lost top found: was 88.6; 77 with the body joints' filter smoothing harder.)
-      {"walk-away", {4.5, 3.3, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 85.0, 225.0, 0.09, 0.95, 0.13, 0.05}},
+      // (2026-12-25, pose.leg_class_offset_share: mm_feet 212 -> 197.)
+      {"walk-away", {4.5, 3.3, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 85.0, 200.0, 0.09, 0.95, 0.13, 0.05}},
       // walk-diagonal (on 2026-12-22) mm_core: issue 6 target 60.0; measured 77.2; mm_feet: issue 6 target 90.0;
       // measured 178.3; swap: issue 6 target 0.03; measured 0.102; outliers: issue 6 target 0.01; measured 0.048.
       // (mm_core 77 on 2026-12-24, the body joints' filter smoothing harder: was 79.)
       {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 85.0, 184.0, 0.13, 0.95, 0.07, 0.05}},
       // turn (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 132.6; swap: issue 6 target 0.03; measured 0.061;
       // outliers: issue 6 target 0.01; measured 0.052. (mm_core met on 2026-12-24: 55.6, was 60.6.)
-      {"turn", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 133.0, 0.08, 0.95, 0.07, 0.05}},
+      // (2026-12-25, pose.leg_class_offset_share: mm_feet 125 -> 122.)
+      {"turn", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 126.0, 0.08, 0.95, 0.07, 0.05}},
       // stand-wave (on 2026-12-22) waist: issue 6 target 2.8; measured 2.99; detect: issue 6 target 0.95; measured
       // 0.944; outliers: issue 6 target 0.01; measured 0.072.
       {"stand-wave", {2.9, 2.7, 3.5, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 90.0, 0.03, 0.9, 0.1, 0.05}},
@@ -89,7 +92,8 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // mm_feet: issue 6 target 90.0; measured 171.5; swap: issue 6 target 0.03; measured 0.100; detect: issue 6 target
       // 0.95; measured 0.928; outliers: issue 6 target 0.01; measured 0.082.
       // (2026-12-25, pose.far_foot_from_leg_classes: mm_feet 166 -> 161, swap 0.091 -> 0.086, outliers 0.073 -> 0.068.)
-      {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 74.0, 170.0, 0.095, 0.88, 0.075, 0.05}},
+      // (2026-12-25, pose.leg_class_offset_share: mm_feet 161 -> 154.)
+      {"tour", {3.4, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 74.0, 158.0, 0.095, 0.88, 0.075, 0.05}},
       // shadow (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 103.5; outliers: issue 6 target 0.01; measured
       // 0.042.
       {"shadow", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 98.0, 0.03, 0.95, 0.04, 0.05}},

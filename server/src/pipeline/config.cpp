@@ -92,6 +92,7 @@ void visit_fields(pose::PoseOptions& o, Visitor&& field) {
   field("leg_band_half_width_ratio", o.leg_band_half_width_ratio);
   field("max_trunk_tilt_deg", o.max_trunk_tilt_deg);
   field("foot_forward_ratio", o.foot_forward_ratio);
+  field("leg_class_offset_share", o.leg_class_offset_share);
   field("min_joint_confidence", o.min_joint_confidence);
   field("min_frame_quality", o.min_frame_quality);
   field("min_cut_height_m", o.min_cut_height_m);

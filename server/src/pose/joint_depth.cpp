@@ -156,7 +156,8 @@ std::optional<double> JointDepth::leg_depth_m(Keypoint k, const cv::Point2d& pix
     const double shin_m = depth_.geometry().depth_at_disparity(*disparity_px);
     const double facing_z = trunk_.heading_xz ? trunk_.heading_xz->y : -1.0;
     const double height_m = trunk_.height_px * shin_m / depth_.geometry().focal_px;
-    return shin_m + leg_centre_offset_m(options_, trunk_) + facing_z * options_.foot_forward_ratio * height_m;
+    const double offset_m = leg_centre_offset_m(options_, trunk_) + facing_z * options_.foot_forward_ratio * height_m;
+    return shin_m + (classed ? options_.leg_class_offset_share : 1.0) * offset_m;
   } else {
     const cv::Point2d half(0.0, 0.5 * length_px);
     disparity_px = leg_band_disparity(pixel - half, pixel + half);

@@ -13,7 +13,8 @@
 // knees take the band of their own leg above (around) them, a strip along the leg's line, pushed back by the leg's
 // half depth or half width (blended by the heading as the trunk's), a foot also by its length ahead of the shin
 // along the heading (walking toward or away, a foot's disparity is its leg's depth class instead,
-// pose/leg_depth_split.h). Hands keep their own disparity (they swing). Thread-safety: immutable after construction.
+// pose/leg_depth_split.h, pushed by PoseOptions::leg_class_offset_share of both offsets). Hands keep their own
+// disparity (they swing). Thread-safety: immutable after construction.
 #pragma once
 
 #include <opencv2/core.hpp>

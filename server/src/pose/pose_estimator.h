@@ -151,6 +151,13 @@ struct PoseOptions {
   // A foot point (ankle-toe midpoint) lies ahead of its shin by this fraction of the height: its depth moves by
   // the heading's depth part (a person without a heading is taken to face the camera).
   double foot_forward_ratio = 0.076;
+  // A foot whose disparity is its leg's depth class (feet_depth_from_leg_classes) takes this share of the leg's
+  // centre offset and of foot_forward_ratio: the class's region holds the shin and the foot itself (the heel seen from
+  // the back, the toes and instep from the front), so its depth already lies part of the way to the foot point.
+  // The full offsets put walk-away's planted foot 0.25-0.45 m too far on seed 201. At 0.5 the feet's 3D error went
+  // walk-away 231 -> 219 mm, walk-toward 229 -> 223, tour 162 -> 157, turn 131 -> 127 (seeds 201-203), and 208 ->
+  // 193, 226 -> 220, 155 -> 149, 125 -> 122 on 301-308/101/102; 0.35 and 0.65 measured within 3 mm of 0.5 on both.
+  double leg_class_offset_share = 0.5;
   // Noise-aware model (report chapter 6, pose/frame_quality.h).
   double min_joint_confidence = 0.05;  // a joint (not the waist) less confident is not emitted; 0: every joint is
   double min_frame_quality = 0.0;      // auto: a frame of lower quality keeps only level 3; 0: never lowered

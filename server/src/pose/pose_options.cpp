@@ -40,6 +40,7 @@ std::vector<std::string> PoseOptions::validate() const {
   v.in_range("leg_band_half_width_ratio", leg_band_half_width_ratio, 0.0, 0.2);
   v.in_range("max_trunk_tilt_deg", max_trunk_tilt_deg, 0.0, 60.0);
   v.in_range("foot_forward_ratio", foot_forward_ratio, 0.0, 0.2);
+  v.in_range("leg_class_offset_share", leg_class_offset_share, 0.0, 1.0);
   v.in_range("min_joint_confidence", min_joint_confidence, 0.0, 1.0);
   v.in_range("min_frame_quality", min_frame_quality, 0.0, 1.0);
   v.in_range("min_cut_height_m", min_cut_height_m, 0.0, 2.5);

@@ -243,7 +243,8 @@ TEST_F(JointDepthTest, FeetTakeTheirShinNotTheFloor) {
 }
 
 // Walking toward or away, a foot given its leg's depth class (pose/leg_depth_split.h) takes it instead of its shin
-// band, here the near leg's; the other foot keeps its band.
+// band, here the near leg's, and only leg_class_offset_share of the leg's offsets (the class holds the foot itself);
+// the other foot keeps its band and the whole offsets.
 TEST_F(JointDepthTest, AFootGivenItsLegsDepthClassTakesItInsteadOfItsBand) {
   mask_(cv::Rect(150, 120, 20, 60)).setTo(255);  // the legs merged, rows 120..179
   disparity16_(cv::Rect(150, 120, 20, 60)).setTo(to_fixed(9.0));
@@ -254,13 +255,21 @@ TEST_F(JointDepthTest, AFootGivenItsLegsDepthClassTakesItInsteadOfItsBand) {
   const std::optional<cv::Point3d> left = depth.point_of(Keypoint::kFootLeft, {153, 179});
   const std::optional<cv::Point3d> right = depth.point_of(Keypoint::kFootRight, {166, 179});
   ASSERT_TRUE(left && right);
-  const auto foot_z = [&](double disparity_px) {
+  const auto foot_z = [&](double disparity_px, double share) {
     const double shin_m = geometry_.depth_at_disparity(disparity_px);
-    return shin_m + options_.leg_half_depth_m -
-           options_.foot_forward_ratio * trunk_.height_px * shin_m / geometry_.focal_px;
+    return shin_m + share * (options_.leg_half_depth_m -
+                             options_.foot_forward_ratio * trunk_.height_px * shin_m / geometry_.focal_px);
   };
-  EXPECT_NEAR(left->z, foot_z(9.0), 1e-9);
-  EXPECT_NEAR(right->z, foot_z(7.5), 1e-9);
+  ASSERT_DOUBLE_EQ(options_.leg_class_offset_share, 0.5);
+  EXPECT_NEAR(left->z, foot_z(9.0, 1.0), 1e-9);
+  EXPECT_NEAR(right->z, foot_z(7.5, 0.5), 1e-9);
+
+  options_.leg_class_offset_share = 1.0;  // the shin's whole offsets, as before the share
+  EXPECT_NEAR(JointDepth(options_, lookup, trunk_).point_of(Keypoint::kFootRight, {166, 179})->z, foot_z(7.5, 1.0),
+              1e-9);
+  options_.leg_class_offset_share = 1.5;
+  ASSERT_EQ(options_.validate().size(), 1u);
+  EXPECT_NE(options_.validate()[0].find("leg_class_offset_share"), std::string::npos);
 }
 
 // Seen from the side a leg's surface is its side, half the leg's width in front of its axis; seen from the front, its
