@@ -58,7 +58,9 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       {"walk-left-right", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 98.0, 0.03, 0.95, 0.05, 0.05}},
       // walk-right-left (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 111.8; outliers: issue 6 target 0.01;
       // measured 0.071.
-      {"walk-right-left", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 106.0, 0.03, 0.95, 0.09, 0.05}},
+      // (2026-12-25, the arm model reading the feet a frame ahead, limb_finders.cpp kArmLeadFrames: outliers 0.065 ->
+      // 0.054.)
+      {"walk-right-left", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 106.0, 0.03, 0.95, 0.07, 0.05}},
       // walk-toward (on 2026-12-22) feet: issue 6 target 7.0; measured 7.10; mm_core: issue 6 target 60.0; measured
       // 72.0; mm_feet: issue 6 target 90.0; measured 288.2; outliers: issue 6 target 0.01; measured 0.041; speed:
       // issue 6 target 0.05; measured 0.051. (mm_core 64 on 2026-12-24, the body joints' filter smoothing harder: was
@@ -76,7 +78,8 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // walk-diagonal (on 2026-12-22) mm_core: issue 6 target 60.0; measured 77.2; mm_feet: issue 6 target 90.0;
       // measured 178.3; swap: issue 6 target 0.03; measured 0.102; outliers: issue 6 target 0.01; measured 0.048.
       // (mm_core 77 on 2026-12-24, the body joints' filter smoothing harder: was 79.)
-      {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 85.0, 184.0, 0.13, 0.95, 0.07, 0.05}},
+      // (2026-12-25, kArmLeadFrames: outliers 0.044 -> 0.035.)
+      {"walk-diagonal", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 85.0, 184.0, 0.13, 0.95, 0.05, 0.05}},
       // turn (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 132.6; swap: issue 6 target 0.03; measured 0.061;
       // outliers: issue 6 target 0.01; measured 0.052. (mm_core met on 2026-12-24: 55.6, was 60.6.)
       // (2026-12-25, pose.leg_class_offset_share: mm_feet 125 -> 122.)
@@ -86,7 +89,8 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       {"stand-wave", {2.9, 2.7, 3.5, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 90.0, 0.03, 0.9, 0.1, 0.05}},
       // clutter (on 2026-12-22) mm_feet: issue 6 target 90.0; measured 105.7; outliers: issue 6 target 0.01; measured
       // 0.030.
-      {"clutter", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 102.0, 0.03, 0.95, 0.06, 0.05}},
+      // (2026-12-25, kArmLeadFrames: outliers 0.036 -> 0.018.)
+      {"clutter", {2.9, 2.7, 2.8, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 102.0, 0.03, 0.95, 0.03, 0.05}},
       // tour (on 2026-12-22) head: issue 6 target 2.9; measured 2.98; mm_core: issue 6 target 60.0; measured 69.1 (on
       // 2026-12-24; was 74.6; 67 with the body joints' filter smoothing harder);
       // mm_feet: issue 6 target 90.0; measured 171.5; swap: issue 6 target 0.03; measured 0.100; detect: issue 6 target
@@ -108,7 +112,8 @@ const std::map<std::string, Bounds>& scenario_bounds() {
       // hips 4.08 -> 3.16, feet 8.93 -> 6.63, feet_lr 9.09 -> 6.93, hands 10.50 -> 9.21, mm_core 68 -> 55, mm_feet
       // 148 -> 119, swap 0.048 -> 0.012, detection 0.951 -> 0.990, outliers 0.155 -> 0.101: all met but the waist,
       // mm_feet and outliers.)
-      {"near-wall", {2.9, 2.7, 3.4, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 128.0, 0.03, 0.95, 0.11, 0.05}},
+      // (2026-12-25, kArmLeadFrames: outliers 0.101 -> 0.089, hands 9.21 -> 8.85.)
+      {"near-wall", {2.9, 2.7, 3.4, 3.7, 7.0, 8.0, 6.0, 5.0, 10.0, 60.0, 128.0, 0.03, 0.95, 0.10, 0.05}},
   };
   return bounds;
 }

@@ -219,6 +219,11 @@ void SideKeeper::reset() {
   turn_rate_ = 0.0;
 }
 
+std::array<cv::Point2d, 2> SideKeeper::velocities() const {
+  if (!last_) return {};
+  return {last_->left_velocity, last_->right_velocity};
+}
+
 int SideKeeper::continued_left(const std::array<cv::Point2d, 2>& candidates, double height_px,
                                double& certainty) const {
   // Each foot where its own movement takes it: the swinging foot keeps going, the planted one stays.

@@ -128,6 +128,8 @@ class SideKeeper {
   void reset();
   // Evidence (>= 0) that the identity carried over from the last frame is right; for tests.
   double evidence() const { return evidence_; }
+  // Each foot's smoothed image velocity (left, right as assigned last; pixels per frame); zero before a frame.
+  std::array<cv::Point2d, 2> velocities() const;
 
  private:
   struct Labelled {

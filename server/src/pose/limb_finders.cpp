@@ -36,6 +36,14 @@ constexpr double kHeldOutBeyondBandRatio = 0.1;
 constexpr double kShoulderSeparationRatio = 0.21;
 constexpr double kShouldersPerHips = 2.1;
 constexpr double kArmSwingPerStride = 0.5;
+// The arm swings with the opposite thigh's angle, and the thigh leads the foot's position (it swings forward first,
+// the knee straightens after): walking, the feet are read where their image velocities take them this many frames
+// ahead. Where the feet pass each other their positions alone say little about the arms, which are already apart.
+// At 1 frame (30 fps) the hands more than 20 px off (left and right summed) went 136 -> 113 on seeds 201-203 and
+// 610 -> 487 on 301-308/101/102, the frames with any joint so 184 -> 167 and 763 -> 677, no scenario worse; 0.5 and 1.5
+// frames measured 111 and 122 on 201-203, and a lag (-2 frames) 261. Standing (no heading) the feet's velocities are
+// noise and the waving arm does not follow them: on stand-wave (301-308/101/102) they went 86 -> 106 until left out.
+constexpr double kArmLeadFrames = 1.0;
 // The share of edge_fattening_px by which a hand's edge seen from the front is fattened (fitted on walk-toward
 // and walk-away at 320x240).
 constexpr double kFrontHandFattening = 0.5;
@@ -327,14 +335,17 @@ double hands_height_px(const LimbInputs& in, double bottom_y) {
 
 // Whether the left hand lies farther along +across than the right, from where the arm model puts the hands:
 // the left one is out by the shoulders' separation on the person's left, and forward as far as the right foot
-// is ahead of the left (the arm swings with the other side's leg). The person's left on the image is read from
-// the hips' order (scaled to the shoulders' separation) and, with a heading, from the heading itself (its
-// left, (-z, x) on the floor, has image x -z); seen from the side the lateral terms vanish and the feet decide,
-// seen from the front the feet stand side by side and the lateral terms decide, and on a diagonal both count.
+// is ahead of the left a frame from now (the arm swings with the other side's leg, kArmLeadFrames). The person's left
+// on the image is read from the hips' order (scaled to the shoulders' separation) and, with a heading, from the heading
+// itself (its left, (-z, x) on the floor, has image x -z); seen from the side the lateral terms vanish and the feet
+// decide, seen from the front the feet stand side by side and the lateral terms decide, and on a diagonal both count.
 bool left_hand_leads(const LimbInputs& in, const cv::Point2d& across) {
   const double hips_lateral = kShouldersPerHips * (in.hips[0] - in.hips[1]).dot(across);
   const double heading_lateral = in.heading ? kShoulderSeparationRatio * in.height_px * -in.heading->y * across.x : 0.0;
-  const double swing = kArmSwingPerStride * (in.feet[1] - in.feet[0]).dot(across);
+  const double lead_frames = in.heading ? kArmLeadFrames : 0.0;
+  const cv::Point2d left_foot = in.feet[0] + lead_frames * in.feet_velocity[0];
+  const cv::Point2d right_foot = in.feet[1] + lead_frames * in.feet_velocity[1];
+  const double swing = kArmSwingPerStride * (right_foot - left_foot).dot(across);
   return hips_lateral + heading_lateral + swing > 0.0;
 }
 

@@ -82,6 +82,9 @@ struct LimbInputs {
   // The person's walking direction on the floor, a unit (x, z) vector in the camera's frame (x along the image's
   // columns, z away from the camera); nullopt before the track has one.
   std::optional<cv::Point2d> heading;
+  // The feet's image velocities (left, right; pixels per frame, pose/left_right.h SideKeeper::velocities): a walker's
+  // arm swings with the other side's thigh, which leads the foot, so the arm model reads the feet a frame ahead.
+  std::array<cv::Point2d, 2> feet_velocity{};
 };
 
 struct Limbs {

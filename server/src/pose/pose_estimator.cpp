@@ -620,7 +620,8 @@ core::Skeleton PoseEstimator::estimate(const segment::Silhouette& person, stereo
                                  {point(Keypoint::kFootLeft), point(Keypoint::kFootRight)},
                                  body.height_px,
                                  heading ? std::pow(heading->x, 4) : (lateral ? 1.0 : 0.0),
-                                 heading};
+                                 heading,
+                                 keepers != nullptr ? keepers->feet.velocities() : std::array<cv::Point2d, 2>{}};
     if (const std::optional<Limbs> limbs = find_limbs(body.feet_mask, limb_inputs, LimbOptions{})) {
       set(Keypoint::kKneeLeft, limbs->knees[0]);
       set(Keypoint::kKneeRight, limbs->knees[1]);

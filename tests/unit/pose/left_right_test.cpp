@@ -156,6 +156,19 @@ TEST(SideKeeper, FollowsEachFootThroughItsOwnMovement) {
   }
 }
 
+TEST(SideKeeper, GivesEachFootsSmoothedImageVelocityByItsLabel) {
+  SideKeeper keeper;
+  EXPECT_EQ(keeper.velocities()[0], cv::Point2d());  // nothing seen yet
+  EXPECT_EQ(keeper.assign({cv::Point2d(100, 200), cv::Point2d(140, 200)}, SideVote{1, 1.0}, true, 120.0), 1);
+  EXPECT_EQ(keeper.velocities()[1], cv::Point2d());  // one frame: no movement yet
+  // The left foot (at x = 140) swings back by 8 px, the right stands: each frame's step weighs half.
+  EXPECT_EQ(keeper.assign({cv::Point2d(100, 200), cv::Point2d(132, 200)}, SideVote{}, true, 120.0), 1);
+  EXPECT_EQ(keeper.velocities()[0], cv::Point2d(-4, 0));
+  EXPECT_EQ(keeper.velocities()[1], cv::Point2d());
+  EXPECT_EQ(keeper.assign({cv::Point2d(100, 200), cv::Point2d(124, 200)}, SideVote{}, true, 120.0), 1);
+  EXPECT_EQ(keeper.velocities()[0], cv::Point2d(-6, 0));
+}
+
 TEST(SideKeeper, ResetForgetsTheIdentity) {
   SideKeeper keeper;
   const std::array<cv::Point2d, 2> candidates = {cv::Point2d(100, 200), cv::Point2d(130, 200)};

@@ -164,6 +164,28 @@ TEST(LimbFinders, SideViewHandsSwingOppositeToTheFeet) {
   EXPECT_LT(limbs->hands[1].x, f.neck.x);
 }
 
+TEST(LimbFinders, AWalkersHandsFollowTheFeetAFrameAhead) {
+  // Walking to image right, seen from the side, the feet about to pass: the right foot 4 px ahead, but the left one
+  // swinging forward at 6 px a frame while the right stands. The thigh leads the foot, so the arms are already where
+  // the feet will be: the left foot ahead, the right arm forward, the right hand at image right.
+  const FrontFigure f = side_figure({158, 176}, {162, 176});
+  LimbInputs in = inputs_of(f);
+  in.side_share = 1.0;
+  in.heading = cv::Point2d(1.0, 0.0);
+  in.feet_velocity = {cv::Point2d(6.0, 0.0), cv::Point2d()};
+  const cv::Mat mask = draw(f);
+  const std::optional<Limbs> walking = find_limbs(mask, in, LimbOptions{});
+  ASSERT_TRUE(walking.has_value());
+  EXPECT_LT(walking->hands[0].x, f.neck.x);
+  EXPECT_GT(walking->hands[1].x, f.neck.x);
+  // Without a heading (standing) the feet's velocities are noise and are not read: the positions decide.
+  in.heading.reset();
+  const std::optional<Limbs> standing = find_limbs(mask, in, LimbOptions{});
+  ASSERT_TRUE(standing.has_value());
+  EXPECT_GT(standing->hands[0].x, f.neck.x);
+  EXPECT_LT(standing->hands[1].x, f.neck.x);
+}
+
 TEST(LimbFinders, OnADiagonalTheHeadingPutsTheLeftHandOnThePersonsLeft) {
   // Walking diagonally, the shoulders' separation shows across the image as the hips' does not (here they
   // overlap), and the right foot a little ahead (image right) would alone put the left hand forward there.
