@@ -40,9 +40,10 @@ constexpr double kArmSwingPerStride = 0.5;
 // the knee straightens after): walking, the feet are read where their image velocities take them this many frames
 // ahead. Where the feet pass each other their positions alone say little about the arms, which are already apart.
 // At 1 frame (30 fps) the hands more than 20 px off (left and right summed) went 136 -> 113 on seeds 201-203 and
-// 610 -> 487 on 301-308/101/102, the frames with any joint so 184 -> 167 and 763 -> 677, no scenario worse; 0.5 and 1.5
-// frames measured 111 and 122 on 201-203, and a lag (-2 frames) 261. Standing (no heading) the feet's velocities are
-// noise and the waving arm does not follow them: on stand-wave (301-308/101/102) they went 86 -> 106 until left out.
+// 610 -> 487 on 301-308/101/102, the frames with any joint so 184 -> 167 and 763 -> 677, no scenario with more of
+// either; 0.5 and 1.5 frames measured 111 and 122 on 201-203, and a lag (-2 frames) 261. Standing (no heading) the
+// feet's velocities are noise and the waving arm does not follow them: on stand-wave (301-308/101/102) they went 86 ->
+// 106 until left out.
 constexpr double kArmLeadFrames = 1.0;
 // The share of edge_fattening_px by which a hand's edge seen from the front is fattened (fitted on walk-toward
 // and walk-away at 320x240).
