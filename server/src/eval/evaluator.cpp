@@ -143,12 +143,9 @@ void score_swap(EvaluationReport& report, const core::Skeleton& skeleton, const 
   if (!inside(true_left.pixel, image_size) || !inside(true_right.pixel, image_size)) return;
   const double straight = pixel_distance(left, true_left) + pixel_distance(right, true_right);
   const double swapped = pixel_distance(left, true_right) + pixel_distance(right, true_left);
-  const bool is_swap = swapped < straight;
-  ++report.left_right_frames;
-  if (is_swap) ++report.left_right_swaps;
   SwapCount& band = report.left_right_by_depth[depth_band_m(0.5 * (true_left.position_m.z + true_right.position_m.z))];
   ++band.frames;
-  if (is_swap) ++band.swaps;
+  if (swapped < straight) ++band.swaps;
 }
 
 nlohmann::json accuracy_json(const JointAccuracy& a) {
@@ -247,6 +244,12 @@ void JointAccuracy::merge(const JointAccuracy& other) {
   over_20px += other.over_20px;
 }
 
+SwapCount EvaluationReport::left_right() const {
+  SwapCount all;
+  for (const auto& [band, count] : left_right_by_depth) all.merge(count);
+  return all;
+}
+
 void EvaluationReport::merge(const EvaluationReport& other) {
   recording = merged_text(recording, other.recording);
   source = merged_text(source, other.source);
@@ -256,8 +259,6 @@ void EvaluationReport::merge(const EvaluationReport& other) {
   frames_with_person += other.frames_with_person;
   for (const auto& [name, accuracy] : other.joints) joints[name].merge(accuracy);
   for (const auto& [name, accuracy] : other.any_side) any_side[name].merge(accuracy);
-  left_right_frames += other.left_right_frames;
-  left_right_swaps += other.left_right_swaps;
   for (const auto& [band, count] : other.left_right_by_depth) left_right_by_depth[band].merge(count);
   frames_with_outlier += other.frames_with_outlier;
   for (std::size_t i = 0; i < level_frames.size(); ++i) level_frames[i] += other.level_frames[i];
@@ -470,6 +471,7 @@ nlohmann::json EvaluationReport::to_json() const {
   nlohmann::json joints_json = nlohmann::json::object();
   for (const auto& [name, accuracy] : joints) joints_json[name] = accuracy_json(accuracy);
   for (const auto& [name, accuracy] : any_side) joints_json[name] = accuracy_json(accuracy);
+  const SwapCount left_right_all = left_right();
   nlohmann::json swaps_by_depth = nlohmann::json::object();
   for (const auto& [band, count] : left_right_by_depth) {
     swaps_by_depth[std::to_string(band)] = {{"rate", count.rate()}, {"frames", count.frames}};
@@ -481,9 +483,9 @@ nlohmann::json EvaluationReport::to_json() const {
           {"frames", frames},
           {"frames_with_person", frames_with_person},
           {"joints", joints_json},
-          {"left_right_swap_rate", left_right_swap_rate()},
-          {"left_right_frames", left_right_frames},
-          {"left_right_swaps", left_right_swaps},
+          {"left_right_swap_rate", left_right_all.rate()},
+          {"left_right_frames", left_right_all.frames},
+          {"left_right_swaps", left_right_all.swaps},
           {"left_right_swap_rate_by_depth", std::move(swaps_by_depth)},
           {"frames_with_joint_over_20px", frames_with_outlier},
           {"model_level_frames", level_frames},
@@ -527,35 +529,30 @@ std::string EvaluationReport::depth_table() const {
     out << cell;
   }
   out << "\n";
-  for (const auto& [label, accuracy] : rows) {
+  // One row: the label, then per band the cell format writes for by_band's entry, or "-".
+  const auto write_row = [&](const std::string& label, const auto& by_band, const auto& format) {
     std::snprintf(cell, sizeof cell, "%-16s", label.c_str());
     out << cell;
     for (const int band : bands) {
-      const auto found = accuracy->position_error_by_depth.find(band);
-      if (found == accuracy->position_error_by_depth.end()) {
-        std::snprintf(cell, sizeof cell, " %12s", "-");
+      if (const auto found = by_band.find(band); found != by_band.end()) {
+        format(found->second);
       } else {
-        std::snprintf(cell, sizeof cell, " %5.0f (%4lld)", found->second.mean(),
-                      static_cast<long long>(found->second.count()));
+        std::snprintf(cell, sizeof cell, " %12s", "-");
       }
       out << cell;
     }
     out << "\n";
+  };
+  for (const auto& [label, accuracy] : rows) {
+    write_row(label, accuracy->position_error_by_depth, [&cell](const ErrorStats& stats) {
+      std::snprintf(cell, sizeof cell, " %5.0f (%4lld)", stats.mean(), static_cast<long long>(stats.count()));
+    });
   }
-  if (left_right_by_depth.empty()) return out.str();
-  std::snprintf(cell, sizeof cell, "%-16s", "Feet swapped %");
-  out << cell;
-  for (const int band : bands) {
-    const auto found = left_right_by_depth.find(band);
-    if (found == left_right_by_depth.end()) {
-      std::snprintf(cell, sizeof cell, " %12s", "-");
-    } else {
-      std::snprintf(cell, sizeof cell, " %5.1f (%4lld)", 100.0 * found->second.rate(),
-                    static_cast<long long>(found->second.frames));
-    }
-    out << cell;
+  if (!left_right_by_depth.empty()) {
+    write_row("Feet swapped %", left_right_by_depth, [&cell](const SwapCount& count) {
+      std::snprintf(cell, sizeof cell, " %5.1f (%4lld)", 100.0 * count.rate(), static_cast<long long>(count.frames));
+    });
   }
-  out << "\n";
   return out.str();
 }
 
@@ -604,8 +601,8 @@ std::string EvaluationReport::to_table() const {
                 "frames %lld, with a person %lld; left/right feet swapped in %.1f %% of %lld frames; a joint more "
                 "than 20 px off in %.1f %% of frames; speed error %.3f m/s (filtered %.3f m/s)\n",
                 static_cast<long long>(frames), static_cast<long long>(frames_with_person),
-                100.0 * left_right_swap_rate(), static_cast<long long>(left_right_frames), 100.0 * outlier_frame_rate(),
-                speed_error_mps.mean(), speed_filtered_error_mps.mean());
+                100.0 * left_right_swap_rate(), static_cast<long long>(left_right().frames),
+                100.0 * outlier_frame_rate(), speed_error_mps.mean(), speed_filtered_error_mps.mean());
   out << line;
   out << "model level (frames):";
   for (int level = 1; level <= core::kMaxModelLevel; ++level) {

@@ -94,12 +94,10 @@ struct EvaluationReport {
   std::int64_t frames_with_person = 0;
   std::map<std::string, JointAccuracy> joints;    // joint names, plus hip_1, hip_2, foot_1, foot_2 (left/right ignored)
   std::map<std::string, JointAccuracy> any_side;  // hip_any, foot_any: both sides pooled, left/right ignored
-  // Swap rate of the feet: over the frames where both feet were emitted and both true feet lie in the image,
-  // the fraction where the labelled feet lie closer (sum of pixel distances) to the swapped truth.
-  std::int64_t left_right_frames = 0;
-  std::int64_t left_right_swaps = 0;
-  // The same frames by the true feet's mean depth, keyed as position_error_by_depth: telling the feet apart gets
-  // harder with the distance, as their depth difference and image separation shrink.
+  // Swaps of the feet: over the frames where both feet were emitted and both true feet lie in the image, those
+  // where the labelled feet lie closer (sum of pixel distances) to the swapped truth; by the true feet's mean depth,
+  // keyed as position_error_by_depth (telling the feet apart gets harder with the distance, as their depth
+  // difference and image separation shrink). left_right() is their sum.
   std::map<int, SwapCount> left_right_by_depth;
   // Frames where at least one emitted joint (of the 13 named ones, as labelled) lay more than kOutlierPx off.
   std::int64_t frames_with_outlier = 0;
@@ -108,9 +106,9 @@ struct EvaluationReport {
   ErrorStats speed_error_mps;           // |speed - ground-truth speed|
   ErrorStats speed_filtered_error_mps;  // |filtered (tracked) speed - ground-truth speed|
 
-  double left_right_swap_rate() const {
-    return left_right_frames > 0 ? static_cast<double>(left_right_swaps) / left_right_frames : 0.0;
-  }
+  // Every band's frames and swaps together.
+  SwapCount left_right() const;
+  double left_right_swap_rate() const { return left_right().rate(); }
   double outlier_frame_rate() const {
     return frames_with_person > 0 ? static_cast<double>(frames_with_outlier) / frames_with_person : 0.0;
   }

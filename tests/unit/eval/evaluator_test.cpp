@@ -127,8 +127,8 @@ TEST(Score, SwapRateCountsFramesWithBothFeetEmittedAndInsideTheImage) {
   truth[5][Keypoint::kFootLeft].pixel = {90, 260};                         // a true foot below the image
   results[5] = result_frame(5, 1.0, true);
   const EvaluationReport report = score(results, truth, kImage, 5);
-  EXPECT_EQ(report.left_right_frames, 4);  // frames 0..3
-  EXPECT_EQ(report.left_right_swaps, 1);
+  EXPECT_EQ(report.left_right().frames, 4);  // frames 0..3
+  EXPECT_EQ(report.left_right().swaps, 1);
   EXPECT_DOUBLE_EQ(report.left_right_swap_rate(), 0.25);
   // Ignoring sides, the swapped frame still fits the truth exactly.
   EXPECT_NEAR(report.joints.at("foot_1").pixel_error.max(), 0.0, 1e-12);
@@ -157,7 +157,7 @@ TEST(Score, SidesIgnoredMatchThe3dErrorInSpace) {
 
 TEST(Score, SwapRateIsZeroWithoutFramesToCompare) {
   const EvaluationReport report = score({}, {}, kImage, 5);
-  EXPECT_EQ(report.left_right_frames, 0);
+  EXPECT_EQ(report.left_right().frames, 0);
   EXPECT_DOUBLE_EQ(report.left_right_swap_rate(), 0.0);
 }
 
